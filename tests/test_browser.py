@@ -1,21 +1,31 @@
-"""Review mode in a real browser: Voilà serves a notebook, Chromium moves a slider.
+"""Review mode in a real browser: Voilà serves the notebooks, Chromium clicks the real controls.
+
+The browser is where the controls are touched: it snaps sliders to their step grid, clamps them
+to their range and sends what it shows back to the kernel. These tests drive the page the way a
+user does (clicks, key presses, typing, a drop-down) and assert on what the page then shows: the
+input boxes, the results tables and the messages.
 
 Needs Chromium (``apt-get install -y chromium``); skipped where it is missing, failed under CI.
-Prints the time from a key press on the slider to the new plot image in the page.
 """
 
-import os
 import importlib.util
-import socket
+import os
+import re
 import statistics
 import subprocess
 import sys
 import time
+import tomllib
 from pathlib import Path
 
 import pytest
 
 from conftest import needs_program
+from leadscrew.cases import load_case, parse_quantity
+from leadscrew.selection import select_axis
+from leadscrew.units import unit_system
+
+pytestmark = pytest.mark.slow
 
 ROOT = Path(__file__).resolve().parents[1]
 _spec = importlib.util.spec_from_file_location("screenshot", ROOT / "tools" / "screenshot.py")
@@ -23,30 +33,44 @@ screenshot = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(screenshot)
 ARGS, free_port = screenshot.ARGS, screenshot.free_port
 
+#: the lessons with a unit toggle, and the unit system each starts in
+TOGGLED = {"01_thrust": "inch", "02_speed": "inch", "03_accuracy": "metric",
+           "04_backlash": "inch", "05_resolution": "inch", "06_readers_letter": "inch",
+           "07_sizing": "metric"}
+LABEL = {"inch": "inch-pound", "metric": "metric"}
 
-@pytest.fixture
-def voila_server(tmp_path):
+#: what the page shows, read in one go: every number box with its label, every table, messages
+STATE_JS = """() => ({
+  controls: [...document.querySelectorAll('.ls-control')].map(c => [
+      c.querySelector('.widget-html-content').innerText.trim(),
+      c.querySelector('input[type=number]').value]),
+  tables: [...document.querySelectorAll('.ls-results, .ls-candidates, .ls-phases')]
+      .map(t => t.innerText),
+  message: [...document.querySelectorAll('.ls-message')].map(m => m.innerText).join('|'),
+  toggle: [...document.querySelectorAll('.widget-toggle-button.mod-active')]
+      .map(b => b.innerText.trim()).join('|'),
+})"""
+
+
+@pytest.fixture(scope="module")
+def voila(tmp_path_factory):
+    """One Voilà server for the notebooks folder; yields a function: notebook -> URL."""
+    needs_program("chromium")
+    tmp = tmp_path_factory.mktemp("voila")
     port = free_port()
     voila = Path(sys.executable).with_name("voila")
-    log = open(tmp_path / "voila.log", "w")
+    log = open(tmp / "voila.log", "w")
     proc = subprocess.Popen(
         [str(voila), "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1",
-         str(ROOT / "notebooks" / "01_thrust.ipynb")],
+         "--MappingKernelManager.cull_idle_timeout=60",
+         "--MappingKernelManager.cull_interval=20", str(ROOT / "notebooks")],
         stdout=log, stderr=subprocess.STDOUT, cwd=ROOT, env=dict(os.environ))
-    url = f"http://127.0.0.1:{port}/"
-    deadline = time.time() + 60
-    while time.time() < deadline:
-        try:
-            with socket.create_connection(("127.0.0.1", port), timeout=1):
-                break
-        except OSError:
-            if proc.poll() is not None:
-                break
-            time.sleep(0.3)
-    else:
+    try:
+        screenshot._wait(port, proc)
+    except RuntimeError:
         proc.terminate()
-        pytest.fail("voila did not start: " + (tmp_path / "voila.log").read_text())
-    yield url
+        pytest.fail("voila did not start: " + (tmp / "voila.log").read_text())
+    yield lambda nb: f"http://127.0.0.1:{port}/voila/render/{nb}.ipynb"
     proc.terminate()
     try:
         proc.wait(10)
@@ -55,40 +79,198 @@ def voila_server(tmp_path):
     log.close()
 
 
-def test_slider_updates_table_and_plot_in_voila(voila_server, tmp_path):
+@pytest.fixture(scope="module")
+def browser():
     chromium = needs_program("chromium")
     playwright = pytest.importorskip("playwright.sync_api")
     with playwright.sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=chromium, args=ARGS)
-        page = browser.new_page(viewport={"width": 1280, "height": 1400})
-        page.goto(voila_server, timeout=90_000)
-        page.wait_for_selector(".ls-results table", timeout=90_000)
-        page.wait_for_selector("img.ls-plot", timeout=30_000)
-        table = page.locator(".ls-results").first
-        plot = page.locator("img.ls-plot").first
-        before_text = table.inner_text()
-        before_src = plot.get_attribute("src")
-        assert "PASS" in before_text and "root diameter d" in before_text
+        b = p.chromium.launch(executable_path=chromium, args=ARGS)
+        yield b
+        b.close()
 
-        handle = page.locator(".ls-control .noUi-handle").first   # root diameter slider
-        handle.focus()
-        times = []
-        for _ in range(8):
-            old = plot.get_attribute("src")
-            t0 = time.perf_counter()
-            page.keyboard.press("ArrowRight")
-            page.wait_for_function("([sel, old]) => document.querySelector(sel).src !== old",
-                                   arg=["img.ls-plot", old], polling="raf", timeout=10_000)
-            times.append(time.perf_counter() - t0)
-        page.wait_for_timeout(300)
-        after_text = table.inner_text()
-        assert after_text != before_text
-        assert plot.get_attribute("src") != before_src
-        assert "0.83" in page.locator(".ls-control input").first.input_value()   # 0.75 + 8 × 0.01
-        shot = tmp_path / "voila_01_thrust.png"
-        page.screenshot(path=str(shot), full_page=True)
-        assert shot.stat().st_size > 10_000
-        browser.close()
+
+@pytest.fixture
+def page(browser):
+    page = browser.new_page(viewport={"width": 1366, "height": 768})
+    yield page
+    page.close()
+
+
+def open_notebook(page, url):
+    page.goto(url, timeout=120_000)
+    page.wait_for_selector(".ls-control input[type=number]", timeout=120_000)
+    page.wait_for_selector(".ls-results table", timeout=120_000)
+    return settle(page)
+
+
+def settle(page, quiet=1.5, timeout=60):
+    """The page's state once it has not changed for ``quiet`` seconds (the kernel is done)."""
+    deadline = time.time() + timeout
+    last, since = None, time.time()
+    while time.time() < deadline:
+        now = page.evaluate(STATE_JS)
+        if now != last:
+            last, since = now, time.time()
+        elif time.time() - since >= quiet:
+            return now
+        page.wait_for_timeout(150)
+    raise AssertionError("the page kept changing for a minute")
+
+
+def click_units(page, system):
+    page.locator(f".widget-toggle-button[data-value='{LABEL[system]}']").first.click()
+
+
+def control(state, label):
+    """The shown value (float) and unit label of the control whose label starts ``label``."""
+    for text, value in state["controls"]:
+        if text.startswith(label):
+            unit = re.search(r"\[(.*)\]$", text)
+            return float(value), unit.group(1) if unit else ""
+    raise KeyError(label)
+
+
+@pytest.mark.parametrize("nb", list(TOGGLED))
+def test_unit_toggle_is_display_only_in_the_browser(voila, page, nb):
+    start = TOGGLED[nb]
+    other = "inch" if start == "metric" else "metric"
+    before = open_notebook(page, voila(nb))
+    assert before["toggle"] == LABEL[start] and not before["message"]
+
+    click_units(page, other)                                   # one slow round trip
+    there = settle(page)
+    assert there["toggle"] == LABEL[other]
+    assert there["controls"] != before["controls"] and not there["message"]
+    _same_quantities(before, there, start, other)
+    click_units(page, start)
+    back = settle(page)
+    assert back == before
+
+    for _ in range(5):                                         # five quick round trips
+        click_units(page, other)
+        page.wait_for_timeout(40)
+        click_units(page, start)
+        page.wait_for_timeout(40)
+    assert settle(page) == before
+
+
+def _same_quantities(a, b, sa, sb):
+    """Every control of state ``a`` (system ``sa``) shows the same quantity in ``b`` (``sb``)."""
+    ua, ub = unit_system(sa), unit_system(sb)
+    for (la, va), (lb, vb) in zip(a["controls"], b["controls"]):
+        name = la.split(" [")[0]
+        assert lb.startswith(name)
+        ka = next((k for k in ua.kinds() if la.endswith(f"[{ua.label(k)}]")
+                   and lb.endswith(f"[{ub.label(k)}]")), None)
+        if ka is None:
+            assert va == vb, name
+            continue
+        si = ua.from_display(float(va), ka)
+        assert ub.to_display(si, ka) == pytest.approx(float(vb), rel=1e-5), name
+
+
+def test_typed_value_survives_toggles_unrounded(voila, page):
+    open_notebook(page, voila("01_thrust"))
+    box = page.locator(".ls-control input[type=number]").first      # root diameter d [in]
+    box.fill("0.7777")
+    box.press("Enter")
+    typed = settle(page)
+    assert control(typed, "root diameter")[0] == 0.7777
+    click_units(page, "metric")
+    metric = settle(page)
+    assert control(metric, "root diameter") == (pytest.approx(19.7536, abs=1e-4), "mm")
+    click_units(page, "inch")
+    assert settle(page) == typed
+
+
+def test_slider_updates_table_and_plot_in_voila(voila, page, tmp_path):
+    before = open_notebook(page, voila("01_thrust"))
+    plot = page.locator("img.ls-plot").first
+    before_src = plot.get_attribute("src")
+    assert "PASS" in before["tables"][0] and "root diameter d" in before["tables"][0]
+    handle = page.locator(".ls-control .noUi-handle").first   # root diameter slider
+    handle.focus()
+    times = []
+    for _ in range(8):
+        old = plot.get_attribute("src")
+        t0 = time.perf_counter()
+        page.keyboard.press("ArrowRight")
+        page.wait_for_function("([sel, old]) => document.querySelector(sel).src !== old",
+                               arg=["img.ls-plot", old], polling="raf", timeout=10_000)
+        times.append(time.perf_counter() - t0)
+    after = settle(page)
+    assert after["tables"] != before["tables"]
+    assert plot.get_attribute("src") != before_src
+    assert control(after, "root diameter") == (0.83, "in")       # 0.75 + 8 × 0.01
+    shot = tmp_path / "voila_01_thrust.png"
+    page.screenshot(path=str(shot), full_page=True)
+    assert shot.stat().st_size > 10_000
     print(f"\nkey press -> new plot in Chromium (Voilà, 01_thrust): median "
           f"{statistics.median(times) * 1e3:.0f} ms, max {max(times) * 1e3:.0f} ms "
           f"over {len(times)} presses; screenshot {shot}")
+
+
+@pytest.mark.parametrize("nb", ["01_thrust", "02_speed", "05_resolution"])
+def test_no_result_on_the_page_goes_stale(voila, page, nb):
+    """After a slider move every results table on the page has changed, and no printed text
+    on the page still shows a results table (a table with margins) of the starting values."""
+    before = open_notebook(page, voila(nb))
+    handle = page.locator(".ls-control .noUi-handle").first
+    handle.focus()
+    for _ in range(3):
+        page.keyboard.press("ArrowRight")
+    after = settle(page)
+    assert after["controls"] != before["controls"]
+    for old, new in zip(before["tables"], after["tables"]):
+        assert old != new
+    printed = page.evaluate("() => [...document.querySelectorAll('pre')].map(p => p.innerText)")
+    assert not [p for p in printed if "margin" in p and ("PASS" in p or "FAIL" in p)]
+
+
+#: the sizing view's controls and where the case file writes each one
+CASE_FIELDS = {"moving mass": ("axis", "mass"), "stroke": ("profile", "stroke"),
+               "feed speed": ("profile", "speed"), "dwell at each end": ("profile", "dwell"),
+               "nut-to-bearing length": ("installation", "buckling_length"),
+               "span between bearings": ("installation", "speed_span")}
+
+
+def select_case(page, filename):
+    select = page.locator(".widget-dropdown select").first
+    label = next(o for o in select.locator("option").all_inner_texts() if filename in o)
+    select.select_option(label=label)
+
+
+@pytest.mark.parametrize("path", ["teaching.toml", "thk_transfer.toml", "article_acme.toml",
+                                  "machine_xyz.toml"])
+def test_case_switch_in_07_shows_the_file_and_the_command_line_screen(voila, page, path):
+    """Start on another case in the other unit system, switch to ``path``: the controls show
+    the file's values and the candidates are those of ``python -m leadscrew select``."""
+    open_notebook(page, voila("07_sizing"))
+    first = "vertical_axis.toml" if path != "vertical_axis.toml" else "teaching.toml"
+    select_case(page, first)
+    settle(page)
+    select_case(page, path)
+    state = settle(page)
+    file = ROOT / "data" / "cases" / path
+    raw = tomllib.loads(file.read_text())
+    case = load_case(file)
+    units = unit_system(case.units)
+    axis_table = raw["axes"][next(iter(raw["axes"]))] if "axes" in raw else raw
+    defaults = raw.get("defaults", {})
+    for label, (table, field) in CASE_FIELDS.items():
+        text = axis_table.get(table, {}).get(field, defaults.get(table, {}).get(field))
+        if text is None:
+            continue
+        shown, unit = control(state, label)
+        kind = next(k for k in units.kinds() if units.label(k) == unit)
+        assert shown == pytest.approx(units.to_display(parse_quantity(text, kind), kind),
+                                      rel=1e-6), (label, text)
+    assert state["toggle"] == LABEL[case.units]
+    cli = subprocess.run([sys.executable, "-m", "leadscrew", "select", str(file)],
+                         capture_output=True, text=True, check=True, cwd=ROOT).stdout
+    m = re.search(r"(\d+) candidates screened, (\d+) pass", cli)
+    caption = re.search(r"(\d+) candidates screened, (\d+) pass", state["tables"][0])
+    assert caption is not None and caption.groups() == m.groups()
+    result = select_axis(case.axis(next(iter(case.axes))))
+    best = result.screws[int(result.screw_index[result.order()[0]])].designation
+    assert best in state["tables"][0]

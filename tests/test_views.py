@@ -461,3 +461,30 @@ def test_sizing_view_phase_table_is_the_duty_cycle():
             assert f"<td class='num'>{views.fmt(x)}</td>" in shown, (col, x)
     assert "<td class='num'>1,500</td>" in shown        # 1 m/s on the 40 mm lead
     assert "motor torque [N·m]" in shown
+
+
+def test_a_replaced_slider_and_the_browser_snap_cannot_change_an_input():
+    """What a browser sends back (a slider snapped to its grid, a slider the toggle replaced)
+    is not the user: the value in SI stays what it was, across any number of toggles."""
+    v = views.ThrustView(units="inch")
+    d = v.controls["root_diameter"]
+    before = [(r.quantity, r.value) for r in v.table_rows()]
+    d.text.value = 0.7777                         # typed, between the 0.01-in steps
+    typed = d.value
+    assert typed == pytest.approx(0.7777 * inch)
+    d.slider.value = 0.78                         # the browser snaps the slider: not a move
+    assert d.value == typed
+    old = d.slider
+    v.unit_toggle.value = "metric"
+    assert d.slider is not old and d.text.value == pytest.approx(19.7536)
+    old.value = old.min                           # a late message from the replaced slider
+    assert d.value == typed
+    for _ in range(5):
+        v.unit_toggle.value = "inch"
+        v.unit_toggle.value = "metric"
+    v.unit_toggle.value = "inch"
+    assert d.value == typed and d.text.value == 0.7777
+    d.text.value = 0.75
+    assert [(r.quantity, r.value) for r in v.table_rows()] == before
+    d.slider.value = 0.80                         # a real move: five steps
+    assert d.value == pytest.approx(0.80 * inch)

@@ -366,6 +366,14 @@ class NumberControl:
     ``lo`` and ``hi`` bound the value (SI); ``steps`` gives the slider step per unit system
     (display units). A typed value outside the range is kept in the text box and reported by
     :meth:`si` as an :class:`InputError`, so the view can say what is wrong.
+
+    The SI value is the control's one state: the slider and the text box only show it. Python
+    never changes a slider once it is shown (a browser clamps and snaps a slider whose min, max,
+    step or value change, and sends the result back, late, as if the user had moved it): a new
+    unit system, a new range or a value set from Python (typed in the box, loaded from a case)
+    builds a new slider with its whole state at once and closes the old one, so no value of an
+    old slider can come back. A slider's own messages are the user's only when they move it by
+    at least half a step from where it last stood (less is the browser snapping it to its grid).
     """
 
     def __init__(self, name, label, kind, value, lo, hi, steps, units=INCH):
@@ -373,96 +381,139 @@ class NumberControl:
         self.lo, self.hi = lo, hi
         self.steps = steps
         self.units = unit_system(units)
-        self.slider = widgets.FloatSlider(readout=False, continuous_update=True,
-                                          layout=widgets.Layout(width="230px"))
+        self.reason = ""
+        self._si = float(value)
+        self._callbacks = []
+        self._disabled = False
+        self._syncing = False
+        self.slider = None
         self.text = widgets.FloatText(layout=widgets.Layout(width="95px"))
         self.unit_label = widgets.HTML(layout=widgets.Layout(width="60px"))
         self.name_label = widgets.HTML(layout=widgets.Layout(width="230px"))
-        self.widget = widgets.HBox([self.name_label, self.slider, self.text, self.unit_label])
+        self.widget = widgets.HBox([self.name_label, self.text, self.unit_label])
         self.widget.add_class("ls-control")
-        self._syncing = False
-        self._apply_units(value)
-        self.slider.observe(self._from_slider, names="value")
         self.text.observe(self._from_text, names="value")
+        self._show()
 
-    # sync slider <-> text; the view listens to the text only
-    def _from_slider(self, change):
-        if self._syncing:
-            return
-        # the browser snaps a slider to its step grid (min + k·step); a move smaller than half a
-        # step is that snapping, not the user, and must not overwrite the typed value
-        if abs(change["new"] - self.text.value) < 0.5 * self.slider.step * (1 + 1e-9):
-            return
-        self._syncing = True
-        try:
-            self.text.value = _round_display(change["new"])
-        finally:
-            self._syncing = False
-
-    def _from_text(self, change):
-        if self._syncing:
-            return
-        self._syncing = True
-        try:
-            v = change["new"]
-            if self.slider.min <= v <= self.slider.max:
-                self.slider.value = v
-        finally:
-            self._syncing = False
-
-    def observe(self, callback):
-        self.text.observe(callback, names="value")
-
+    # --- what the control shows
     def _display(self, si):
         return _round_display(self.units.to_display(si, self.kind))
 
-    def _apply_units(self, si_value):
+    def _grid(self):
+        """(min, max, step) of the slider in display units: a grid of whole steps in range."""
         lo, hi = self._display(self.lo), self._display(self.hi)
-        v = self._display(si_value)
         step = self.steps[self.units.name]
-        # the slider's grid starts on a multiple of its step, inside [lo, hi]
         smin = _round_display(math.ceil(lo / step - 1e-9) * step)
         smax = _round_display(math.floor(hi / step + 1e-9) * step)
         if smax <= smin:
             smin, smax = lo, hi
-        self._syncing = True
-        try:
-            with self.slider.hold_trait_notifications():
-                self.slider.max = max(smax, self.slider.min)
-                self.slider.min = smin
-                self.slider.max = smax
-                self.slider.step = step
-                self.slider.value = min(max(v, smin), smax)
-            self.text.value = v
-        finally:
-            self._syncing = False
+        return smin, smax, step
+
+    def _slider_position(self):
+        smin, smax, _ = self._grid()
+        return min(max(self._display(self._si), smin), smax)
+
+    def _show(self, text=True):
+        """Show the SI value in the current units: a new slider, the text box, the labels."""
+        smin, smax, step = self._grid()
+        slider = widgets.FloatSlider(min=smin, max=smax, step=step,
+                                     value=self._slider_position(), readout=False,
+                                     continuous_update=True, disabled=self._disabled,
+                                     layout=widgets.Layout(width="230px"))
+        slider.observe(self._from_slider, names="value")
+        self._slider_at = slider.value
+        old, self.slider = self.slider, slider
         unit = self.units.label(self.kind)
+        if text:
+            self._syncing = True
+            try:
+                self.text.value = self._display(self._si)
+            finally:
+                self._syncing = False
         self.unit_label.value = html.escape(unit)
         self.name_label.value = html.escape(f"{self.label}" + (f" [{unit}]" if unit else ""))
+        self.widget.children = [self.name_label, slider, self.text, self.unit_label]
+        if old is not None:
+            old.unobserve(self._from_slider, names="value")
+            old.close()
 
+    # --- what the user does
+    def _from_slider(self, change):
+        if self._syncing or change["owner"] is not self.slider:
+            return
+        # the browser snaps a slider to its step grid (min + k·step); a move smaller than half a
+        # step is that snapping, not the user, and must not change the value
+        if abs(change["new"] - self._slider_at) < 0.5 * self.slider.step * (1 + 1e-9):
+            return
+        self._slider_at = change["new"]
+        shown = _round_display(change["new"])
+        self._set(self.units.from_display(shown, self.kind), shown=True)
+
+    def _from_text(self, change):
+        if self._syncing:
+            return
+        new = change["new"]
+        if new is None or not math.isfinite(new):
+            return
+        if new == self._display(self._si):          # what is shown already
+            return
+        self._set(self.units.from_display(float(new), self.kind), typed=True)
+
+    def _set(self, si, shown=False, typed=False):
+        """Take ``si`` as the value and tell the observers. ``shown``: the slider shows it
+        already (the user moved it), so only the box follows; otherwise a new slider shows it
+        (and the box too, unless the user ``typed`` it there)."""
+        old, self._si = self._si, float(si)
+        if shown:
+            self._syncing = True
+            try:
+                self.text.value = self._display(self._si)
+            finally:
+                self._syncing = False
+        else:
+            self._show(text=not typed)
+        if self._si != old:
+            change = {"name": "value", "old": old, "new": self._si, "owner": self}
+            for callback in list(self._callbacks):
+                callback(change)
+
+    def observe(self, callback):
+        """Call ``callback(change)`` when the value changes (``change['new']`` in SI)."""
+        self._callbacks.append(callback)
+
+    # --- the view's side
     def set_units(self, units):
-        """Show the control in another unit system, converting its value."""
-        si = self.raw()
-        self.units = unit_system(units)
-        self._apply_units(si)
+        """Show the control in another unit system; the value (SI) does not change."""
+        units = unit_system(units)
+        if units is not self.units:
+            self.units = units
+            self._show()
+
+    @property
+    def disabled(self):
+        return self._disabled
+
+    @disabled.setter
+    def disabled(self, off):
+        self._disabled = bool(off)
+        self.slider.disabled = self.text.disabled = self._disabled
 
     def raw(self):
-        """The typed value in SI, unchecked."""
-        return self.units.from_display(self.text.value, self.kind)
+        """The value in SI, unchecked."""
+        return self._si
 
     def si(self):
         """The value in SI, checked against the control's range."""
-        x = self.raw()
-        lo, hi = self._display(self.lo), self._display(self.hi)
-        if not (lo - 1e-9 * abs(lo) <= self.text.value <= hi + 1e-9 * abs(hi)):
+        x = self._si
+        tol = 1e-9
+        if not (math.isfinite(x) and self.lo - tol * abs(self.lo) <= x
+                <= self.hi + tol * abs(self.hi)):
             unit = self.units.label(self.kind)
-            raise InputError(self.label, float(self.text.value),
+            lo, hi = self._display(self.lo), self._display(self.hi)
+            raise InputError(self.label, self._display(x),
                              f"must lie between {fmt(lo)} and {fmt(hi)} {unit}".rstrip()
-                             + self._why(), unit=unit)
+                             + self.reason, unit=unit)
         return x
-
-    def _why(self):
-        return getattr(self, "reason", "")
 
     @property
     def value(self):
@@ -471,14 +522,14 @@ class NumberControl:
     @value.setter
     def value(self, si):
         """Set in SI units (moves slider and readout; the view updates)."""
-        self.text.value = self._display(si)
+        self._set(si)
 
     def set_range(self, lo=None, hi=None, reason=""):
         """Change the bounds (SI), e.g. when another input bounds this one; clamps the value."""
-        si = self.raw()
-        inside = self.lo * (1 - 1e-9) <= si <= self.hi * (1 + 1e-9) or self.lo == si
         if (lo is None or lo == self.lo) and (hi is None or hi == self.hi):
             return
+        si = self._si
+        inside = self.lo * (1 - 1e-9) <= si <= self.hi * (1 + 1e-9) or self.lo == si
         if lo is not None:
             self.lo = lo
         if hi is not None:
@@ -486,7 +537,9 @@ class NumberControl:
         self.reason = reason
         # a value inside the old range follows the moved bound; a typed value outside it is
         # left alone so that si() reports it
-        self._apply_units(min(max(si, self.lo), self.hi) if inside else si)
+        if inside:
+            self._si = min(max(si, self.lo), self.hi)
+        self._show()
 
 
 class ChoiceControl:
@@ -727,12 +780,15 @@ class SectionView:
             self.update()
 
     def _units_changed(self, change):
+        if change["new"] == self.units.name:
+            return
         with self.output:
             self.set_units(change["new"])
 
-    def set_units(self, name):
-        """Show everything in unit system ``name`` ('inch' or 'metric'); results unchanged."""
-        self._quiet = True
+    def set_units(self, name, update=True):
+        """Show everything in unit system ``name`` ('inch' or 'metric'); display only: no
+        input and no result changes. ``update=False`` leaves the redraw to the caller."""
+        quiet, self._quiet = self._quiet, True
         try:
             self.units = unit_system(name)
             for c in self.controls.values():
@@ -740,8 +796,9 @@ class SectionView:
             if self.unit_toggle.value != self.units.name:
                 self.unit_toggle.value = self.units.name
         finally:
-            self._quiet = False
-        self.update()
+            self._quiet = quiet
+        if update:
+            self.update()
 
     def read_inputs(self):
         return {name: c.si() for name, c in self.controls.items()}
@@ -1864,11 +1921,12 @@ class SizingView(SectionView):
             self._quiet = True
             try:
                 self._set_axis_options()
+                self.set_units(self.case.units, update=False)    # the file's units first
                 self._set_from_case()
                 self._pick = None
             finally:
                 self._quiet = False
-            self.set_units(self.case.units)
+            self.update()
 
     def _axis_changed(self, change):
         if self._quiet:
@@ -1886,7 +1944,7 @@ class SizingView(SectionView):
         by_time = self.controls["ramp_by"].value == "ramp_time"
         for name, off in (("acceleration", by_time), ("ramp_time", not by_time)):
             ctl = self.controls[name]
-            ctl.slider.disabled = ctl.text.disabled = off
+            ctl.disabled = off
 
     # --- the engine
     def edited_axis_case(self, x):
