@@ -21,6 +21,7 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 INSTALL = {
     "soffice": "apt-get install -y --no-install-recommends libreoffice-calc-nogui",
     "chromium": "apt-get install -y chromium",
+    "ssconvert": "apt-get install -y --no-install-recommends gnumeric",
 }
 
 

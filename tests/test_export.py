@@ -55,6 +55,24 @@ def recalc(tmp_path, *paths):
     return [out / Path(p).name for p in paths]
 
 
+def recalc_gnumeric(tmp_path, path):
+    """Recalculate a workbook with Gnumeric (``ssconvert --recalc``): the second engine."""
+    ssconvert = needs_program("ssconvert")
+    out = tmp_path / "gnumeric"
+    out.mkdir(exist_ok=True)
+    target = out / Path(path).name
+    env = dict(os.environ, HOME=str(out))
+    subprocess.run([ssconvert, "--recalc", str(path), str(target)], check=True,
+                   capture_output=True, timeout=180, env=env)
+    return target
+
+
+def governing_rows(wb, prefix=""):
+    """The rows of a recalculated Checks sheet marked governing."""
+    ws = cell_of(wb, prefix + "governing").parent
+    return [r[0].value for r in ws.iter_rows(min_row=5) if r[7].value == "governing"]
+
+
 def cell_of(wb, name):
     (sheet, ref), = wb.defined_names[name].destinations
     return wb[sheet][ref.replace("$", "")]
@@ -113,7 +131,8 @@ def test_thk_workbook_formulas_equal_the_library(tmp_path):
     path = export_case(c, tmp_path / "thk.xlsx")
     wb = load_workbook(recalc(tmp_path, path)[0], data_only=True)
     assert compare(wb, reports_of(axes_of(c))) >= 40
-    # THK's published chain (screw-data.md sec. 8): 15,500 N buckling, 225 N equivalent load
+    # THK's published chain (THK General Catalog, Ball Screw, selection example "High-speed
+    # Transfer Equipment"): 15,500 N buckling, 225 N equivalent load
     assert cell_of(wb, "buckling_load").value == pytest.approx(15_500, rel=0.01)
     assert cell_of(wb, "equivalent_load").value == pytest.approx(225, rel=0.01)
 
@@ -545,3 +564,40 @@ def test_read_case_keeps_cycles_per_hour(tmp_path):
     assert cell_of(out, "move_dwell").value == pytest.approx(
         again.axis().profile.dwell_time, rel=1e-9)
     assert cell_of(out, "cycle_time").value == pytest.approx(4.0, rel=1e-9)   # 3600 s / 900
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["thk_transfer", "article_acme", "vertical_axis", "teaching",
+                                  "machine_xyz"])
+def test_gnumeric_and_libreoffice_agree_with_the_library(tmp_path, name):
+    """A second opinion on every number: both spreadsheet engines recalculate the exported book
+    and each equals the library on every named quantity, margin, governing check and verdict,
+    with exactly one row marked governing."""
+    c = case(name)
+    path = export_case(c, tmp_path / f"{name}.xlsx")
+    reports = reports_of(axes_of(c))
+    prefix = (lambda n: f"{n}_") if c.machine else (lambda n: "")
+    for book in (recalc(tmp_path, path)[0], recalc_gnumeric(tmp_path, path)):
+        wb = load_workbook(book, data_only=True)
+        assert compare(wb, reports, prefix) > 20, book
+        for axis_name, rep in reports.items():
+            assert governing_rows(wb, prefix(axis_name)) == [rep.governing.name], book
+
+
+def test_a_zero_limit_and_a_zero_margin_agree_everywhere(tmp_path):
+    """A required backlash of 0 with a zero-backlash nut passes (margin 0) in the report, the
+    notebook's table and the workbook; THK's resolution check sits exactly at its limit."""
+    from leadscrew.views import Row
+    c = case("thk_transfer")
+    ax = c.axis()
+    objs = (ax.axis, ax.profile, replace(ax.screw, backlash=0.0), ax.installation, ax.motor,
+            replace(ax.requirements, backlash=0.0))
+    rep = size_axis(*objs)
+    ck = rep.check("backlash")
+    assert ck.margin == 0.0 and ck.passed
+    assert Row(ck.name, ck.value, ck.kind, ck.limit, ck.sense).ok is True
+    assert rep.check("resolution").margin == 0.0
+    path = export_axes(tmp_path / "zero.xlsx", {"main": objs}, {"name": "zero"})
+    wb = load_workbook(recalc(tmp_path, path)[0], data_only=True)
+    compare(wb, {"main": rep})
+    assert governing_rows(wb) == [rep.governing.name]

@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from leadscrew.formula import Expr, FORMULAS, excel_number, formula, maximum, minimum, sqrt, where
+from leadscrew.formula import Expr, excel_number, formula, maximum, minimum, sqrt, where
 
 
 @formula
@@ -46,7 +46,26 @@ def test_excel_needs_every_parameter():
         _sample.excel(a="A")
 
 
-def test_registry_holds_the_engine_kernels():
-    import leadscrew.speed  # noqa: F401
-    import leadscrew.thrust  # noqa: F401
-    assert {"column_load", "_torque", "_whirl", "_dn"} <= set(FORMULAS)
+def test_equality_writes_excel_comparisons_not_python_identity():
+    x = Expr("x")
+    assert where(x == 0, 1, x).text == "IF(x=0,1,x)"
+    assert where(x != 0, x, 1).text == "IF(x<>0,x,1)"
+    with pytest.raises(TypeError):
+        bool(x == 0)                     # no silent IF(FALSE, ...) from a Python comparison
+
+
+def test_non_finite_numbers_are_refused_not_written():
+    for bad in (math.inf, -math.inf, math.nan):
+        with pytest.raises(ValueError, match="cannot hold"):
+            excel_number(bad)
+    with pytest.raises(ValueError):
+        (Expr("x") + math.inf).text
+
+
+def test_expressions_compose_without_formula_text():
+    inner = _sample.expr(a="A", b="B", c="C")
+    assert isinstance(inner, Expr)
+    assert ("=" + (2 * inner).text) == "=2*((A-B)/(B-C)^2-A^(B^C)+(-A)*C)"
+    assert _sample.excel(a="A", b="B", c="C") == "=" + inner.text
+    with pytest.raises(TypeError, match="no parameters"):
+        _sample.excel(a="A", b="B", c="C", d="D")

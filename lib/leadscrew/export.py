@@ -40,6 +40,7 @@ from .errors import InputError
 from .accuracy import (STANDARD_ALIASES, _class_deviation, _class_hits, _class_rows,
                        _elastic, _lead_error, _thermal, _worst_case, accuracy_classes,
                        accuracy_table)
+from .margins import margin_above, margin_below
 from .formula import Expr, excel_number, largest, minimum, peak_abs, where
 from .life import (EQUIVALENT_LOAD_METHODS, _equivalent_all_phase, _equivalent_per_direction,
                    _life, _life_distance, _life_hours, _required_rating, _revolutions_in,
@@ -51,8 +52,7 @@ from .motion import (ORIENTATIONS, PHASE_NAMES, Axis, MoveProfile, _cycle_time, 
 from .resolution import _resolution, _windup_motion
 from .sizing import (FORMS, SCREW_KINDS, Installation, Requirements, Screw, _axis_weight,
                      _nut_distance, _phase_screw_speed,
-                     _ratio, _required_static_rating, _thread_mean_diameter, margin_above,
-                     margin_below, size_axis)
+                     _ratio, _required_static_rating, _thread_mean_diameter, size_axis)
 from .speed import (ARTICLE_SPEED_CONSTANT, _allowable, _beam_constant, _dn, _permissible,
                     _loaded_whirl, _screw_speed, _whirl)
 from .supports import SUPPORT_CASES, convention_table, conventions, end_supports
@@ -225,11 +225,6 @@ def _ref(sheet, col, row, col2=None, row2=None):
     if col2 is not None:
         ref += f":${col2}${row2}"
     return ref
-
-
-def _x(formula_text):
-    """An Excel formula (``'=...'``) as an Expr to compose, bracketed where needed."""
-    return Expr(formula_text[1:], 1)
 
 
 def _header(ws, row, titles, widths=None):
@@ -588,8 +583,8 @@ class _Axis:
         self.sub(ws, "Move kinematics")
         self.q(ws, "move_acceleration", "=" + where(
             Expr(f'{i("profile.ramp_time")}<>""'),
-            _x(_ramp_acceleration.excel(speed=I("profile.speed"),
-                                        ramp_time=I("profile.ramp_time"))),
+            _ramp_acceleration.expr(speed=I("profile.speed"),
+                                        ramp_time=I("profile.ramp_time")),
             I("profile.acceleration")).text, "acceleration",
             "acceleration used (given, or feed speed / ramp time)")
         self.q(ws, "move_peak_speed", _peak_speed.excel(
@@ -606,8 +601,8 @@ class _Axis:
                "time of one move")
         self.q(ws, "move_dwell", "=" + where(
             Expr(f'{i("profile.cycles_per_hour")}<>""'),
-            _x(_cycles_dwell.excel(cycles_per_hour=I("profile.cycles_per_hour"),
-                                   move_time=E("move_time"))),
+            _cycles_dwell.expr(cycles_per_hour=I("profile.cycles_per_hour"),
+                                   move_time=E("move_time")),
             I("profile.dwell")).text, "time",
             "dwell used at each end (given, or what the cycles per hour leave)")
         self.q(ws, "axis_angle", f'=IF({i("axis.orientation")}="inclined",{i("axis.incline")},'
@@ -709,7 +704,7 @@ class _Axis:
         form_article = Expr(f'{i("installation.form")}="article"')
         self.q(ws, "buckling_constant", "=" + where(
             form_article, ARTICLE_BUCKLING_CONSTANT,
-            _x(euler_constant.excel(modulus=E("material_modulus")))).text, "stress",
+            euler_constant.expr(modulus=E("material_modulus"))).text, "stress",
             "buckling constant K (article: 14.03e6 psi; Euler: π³E/64)")
         self.q(ws, "buckling_load", permissible_column_load.excel(
             constant=E("buckling_constant"), factor=E("fixity_buckling"),
@@ -730,22 +725,22 @@ class _Axis:
             nominal_diameter=I("screw.nominal_diameter"),
             root_diameter=I("screw.root_diameter")), "length", "thread mean diameter")
         friction = Expr(f'IF({i("screw.friction")}="",0.005,{i("screw.friction")})')
-        ball = _x(_ball_forward.excel(lead=I("screw.lead"),
+        ball = _ball_forward.expr(lead=I("screw.lead"),
                                       ball_center_diameter=I("screw.ball_center_diameter"),
-                                      friction=friction))
+                                      friction=friction)
         half_cos = Expr(f'IF({i("screw.kind")}="acme",COS({excel_number(ACME_HALF_ANGLE)}),'
                         f'COS({excel_number(TRAPEZOIDAL_HALF_ANGLE)}))')
-        thread = _x(_thread_efficiency.excel(
+        thread = _thread_efficiency.expr(
             lead=I("screw.lead"), mean_diameter=E("mean_diameter"), friction=I("screw.friction"),
-            half_angle_cos=half_cos, collar_friction=0, collar_diameter=0))
+            half_angle_cos=half_cos, collar_friction=0, collar_diameter=0)
         self.q(ws, "efficiency", "=" + where(
             Expr(f'{i("screw.efficiency")}<>""'), I("screw.efficiency"),
             where(Expr(f'{i("screw.kind")}="ball"'), ball, thread)).text, "ratio",
             rep["efficiency"][2])
         self.q(ws, "preload_torque", "=" + where(
             Expr(f"{i('screw.preload')}>0"),
-            _x(_drag.excel(preload=I("screw.preload"), lead=I("screw.lead"),
-                           kp=_PRELOAD_KP)), 0).text, "torque", rep["preload_torque"][2])
+            _drag.expr(preload=I("screw.preload"), lead=I("screw.lead"),
+                           kp=_PRELOAD_KP), 0).text, "torque", rep["preload_torque"][2])
         self.sub(ws, "Holding, backlash, stiffness")
         moving = ph("direction") ** 2          # 1 on a moving phase, 0 on a dwell
         self.q(ws, "flank_sign", _flank_sign.excel(forces=ph("force"), moving=moving), "ratio",
@@ -759,19 +754,19 @@ class _Axis:
         if "self_locking" in rep:
             self.q(ws, "self_locking", "=" + where(
                 Expr(f'{i("screw.kind")}="ball"'), Expr('"no"'),
-                where(_x(_locks.excel(lead=I("screw.lead"), mean_diameter=E("mean_diameter"),
-                                      friction=friction0, half_angle_cos=half_cos)),
+                where(_locks.expr(lead=I("screw.lead"), mean_diameter=E("mean_diameter"),
+                                      friction=friction0, half_angle_cos=half_cos),
                       Expr('"yes"'), Expr('"no"'))).text, "text", rep["self_locking"][2])
         if "holding_torque" in rep:
-            ball_back = _x(_ball_backward.excel(
+            ball_back = _ball_backward.expr(
                 lead=I("screw.lead"), ball_center_diameter=I("screw.ball_center_diameter"),
-                friction=friction))
+                friction=friction)
             thread_back = where(
                 Expr(f'{i("screw.friction")}=""'),
-                _x(_back_from_forward.excel(forward=E("efficiency"))),
-                _x(_thread_backward.excel(lead=I("screw.lead"), mean_diameter=E("mean_diameter"),
+                _back_from_forward.expr(forward=E("efficiency")),
+                _thread_backward.expr(lead=I("screw.lead"), mean_diameter=E("mean_diameter"),
                                           friction=I("screw.friction"),
-                                          half_angle_cos=half_cos)))
+                                          half_angle_cos=half_cos))
             self.q(ws, "back_efficiency", "=" + where(
                 Expr(f'{i("screw.back_efficiency")}<>""'), I("screw.back_efficiency"),
                 where(Expr(f'{i("screw.kind")}="ball"'), ball_back, thread_back)).text, "ratio",
@@ -786,15 +781,15 @@ class _Axis:
         if "axial_stiffness" in rep:
             self.q(ws, "shaft_stiffness", _shaft.excel(
                 modulus=E("material_modulus"), root_diameter=I("screw.root_diameter"),
-                length=_x(_nut_distance.excel(stroke=I("profile.stroke"),
-                                              speed_span=I("installation.speed_span")))),
+                length=_nut_distance.expr(stroke=I("profile.stroke"),
+                                              speed_span=I("installation.speed_span"))),
                 "stiffness", "shaft stiffness, fixed bearing to the nut at the stroke")
             ks = E("shaft_stiffness")
             with_nut = where(Expr(f'{i("screw.nut_stiffness")}=""'), ks,
-                             _x(_in_series.excel(k1=ks, k2=I("screw.nut_stiffness"))))
+                             _in_series.expr(k1=ks, k2=I("screw.nut_stiffness")))
             self.q(ws, "axial_stiffness", "=" + where(
                 Expr(f'{i("installation.bearing_stiffness")}=""'), with_nut,
-                _x(_in_series.excel(k1=with_nut, k2=I("installation.bearing_stiffness")))).text,
+                _in_series.expr(k1=with_nut, k2=I("installation.bearing_stiffness"))).text,
                 "stiffness", rep["axial_stiffness"][2])
         self.finish(ws)
 
@@ -806,8 +801,8 @@ class _Axis:
                rep["max_screw_speed"][2])
         self.q(ws, "speed_constant", "=" + where(
             form_article, ARTICLE_SPEED_CONSTANT,
-            _x(_beam_constant.excel(modulus=E("material_modulus"),
-                                    density=E("material_density")))).text, "ratio",
+            _beam_constant.expr(modulus=E("material_modulus"),
+                                    density=E("material_density"))).text, "ratio",
             "critical-speed constant K [(rad/s)·m] (article: 4.76e6 rpm·in)")
         self.q(ws, "critical_speed", _whirl.excel(
             constant=E("speed_constant"), factor=E("fixity_critical_speed"),
@@ -823,9 +818,9 @@ class _Axis:
                "end-fixity factor for buckling of the speed supports (Tables; n/a: none)")
         factor = self.names["fixity_buckling_speed_span"]
         self.q(ws, "speed_span_buckling_load", "=" + where(
-            Expr(f"ISNUMBER({factor})"), _x(column_load.excel(
+            Expr(f"ISNUMBER({factor})"), column_load.expr(
                 constant=E("buckling_constant"), factor=Expr(factor),
-                root_diameter=I("screw.root_diameter"), length=I("installation.speed_span"))),
+                root_diameter=I("screw.root_diameter"), length=I("installation.speed_span")),
             Expr('"n/a: no buckling factor for the speed supports"')).text, "force",
             "theoretical buckling load of the speed span with the speed supports (no safety "
             "factor), P_cr")
@@ -833,9 +828,9 @@ class _Axis:
         self.q(ws, "critical_speed_loaded", "=" + where(
             Expr(f"ISNUMBER({pcr})"), where(
                 E("peak_force") < E("speed_span_buckling_load"),
-                _x(_loaded_whirl.excel(critical=E("critical_speed"),
+                _loaded_whirl.expr(critical=E("critical_speed"),
                                        axial_force=E("peak_force"),
-                                       buckling_load=E("speed_span_buckling_load"))),
+                                       buckling_load=E("speed_span_buckling_load")),
                 Expr('"n/a: the peak force is not below P_cr"')),
             Expr(f"{pcr}")).text, "speed",
             "critical speed under the peak force (compressive), N_c·√(1 − F/P_cr)")
@@ -843,9 +838,9 @@ class _Axis:
         self.q(ws, "critical_speed_limit", "=" + where(
             Expr(f'{i("installation.axial_load_on_whirl")}="yes"'), where(
                 Expr(f"ISNUMBER({loaded})"),
-                minimum(E("allowable_speed"), _x(_allowable.excel(
+                minimum(E("allowable_speed"), _allowable.expr(
                     critical=E("critical_speed_loaded"),
-                    margin=I("installation.speed_margin")))),
+                    margin=I("installation.speed_margin"))),
                 E("allowable_speed")), E("allowable_speed")).text, "speed",
             "limit of the critical-speed check: margin·N_c, or the lower of it and "
             "margin·N_c,loaded when the installation applies the axial load")
@@ -863,10 +858,10 @@ class _Axis:
                    "reliability factor a1 (Tables)")
             self.q(ws, "equivalent_load", "=" + where(
                 Expr(f'{i("requirements.equivalent_load_method")}="per-direction"'),
-                _x(_equivalent_per_direction.excel(forces=ph("force"),
-                                                   distances=ph("distance"))),
-                _x(_equivalent_all_phase.excel(forces=ph("force"),
-                                               distances=ph("distance")))).text,
+                _equivalent_per_direction.expr(forces=ph("force"),
+                                                   distances=ph("distance")),
+                _equivalent_all_phase.expr(forces=ph("force"),
+                                               distances=ph("distance"))).text,
                 "force", "equivalent load (per the method chosen)")
             self.q(ws, "life_revolutions", _life.excel(
                 dynamic_rating=I("screw.dynamic_rating"),
@@ -883,9 +878,9 @@ class _Axis:
             if "required_dynamic_rating" in rep:
                 self.q(ws, "required_dynamic_rating", _required_rating.excel(
                     equivalent_load=E("equivalent_load"),
-                    revolutions=_x(_revolutions_in.excel(
+                    revolutions=_revolutions_in.expr(
                         hours=I("requirements.life_hours"),
-                        mean_screw_speed=E("mean_screw_speed"))),
+                        mean_screw_speed=E("mean_screw_speed")),
                     load_factor=I("requirements.load_factor"), a1=E("reliability_factor")),
                     "force", rep["required_dynamic_rating"][2])
             self.finish(ws)
@@ -896,9 +891,9 @@ class _Axis:
                              "speed and power")
             self.q(ws, "screw_inertia", "=" + where(
                 Expr(f'{i("screw.inertia")}<>""'), I("screw.inertia"),
-                _x(_screw_inertia.excel(density=E("material_density"),
+                _screw_inertia.expr(density=E("material_density"),
                                         diameter=I("screw.nominal_diameter"),
-                                        length=I("screw.length")))).text,
+                                        length=I("screw.length"))).text,
                 "inertia", rep["screw_inertia"][2])
             self.q(ws, "load_inertia", _inertia_at_motor.excel(
                 coupling_inertia=I("motor.coupling_inertia"), screw_inertia=E("screw_inertia"),
@@ -955,18 +950,18 @@ class _Axis:
                f'LOWER(TRIM({std})),tab_accuracy_aliases,2,FALSE),{std}))', "text",
                "standard of the class, other spellings resolved (blank: by grade alone)")
         used = self.names["accuracy_standard_used"]
-        rows = _x(_class_rows.excel(grade_match=f'(tab_accuracy_grade=TRIM(""&{grade}))',
+        rows = _class_rows.expr(grade_match=f'(tab_accuracy_grade=TRIM(""&{grade}))',
                                     standard_given=f'({used}<>"")',
-                                    standard_match=f"(tab_accuracy_standard={used})"))
+                                    standard_match=f"(tab_accuracy_standard={used})")
         table = dict(transport="tab_accuracy_transport", travel_min="tab_accuracy_min",
                      travel_max="tab_accuracy_max")
         hits = self.q(ws, "accuracy_class_rows", _class_hits.excel(
             travel=I("profile.stroke"), rows=rows, **table), "count",
             "rows of the lead-accuracy table that apply (1: class and band found)")
         self.q(ws, "class_lead_deviation", "=" + where(
-            Expr(f"{hits}=1", 1), _x(_class_deviation.excel(
+            Expr(f"{hits}=1", 1), _class_deviation.expr(
                 travel=I("profile.stroke"), rows=rows, v300="tab_accuracy_v300",
-                ep="tab_accuracy_ep", **table)), Expr("NA()")).text, "small_length",
+                ep="tab_accuracy_ep", **table), Expr("NA()")).text, "small_length",
             "permissible lead deviation ep of the class over the stroke (Tables)")
         self.q(ws, "lead_deviation", _lead_error.excel(
             lead_deviation=E("class_lead_deviation"), position=I("profile.stroke"),
@@ -977,8 +972,8 @@ class _Axis:
         if "axial_stiffness" in self.names:
             elastic = where(
                 Expr(f'AND({i("screw.nut_stiffness")}="",{i("installation.bearing_stiffness")}'
-                     f'="")'), 0, _x(_elastic.excel(axial_force=E("peak_force"),
-                                                   stiffness=E("axial_stiffness"))))
+                     f'="")'), 0, _elastic.expr(axial_force=E("peak_force"),
+                                                   stiffness=E("axial_stiffness")))
         else:
             elastic = Expr(0)
         self.q(ws, "elastic_deflection", "=" + elastic.text, "small_length",
@@ -1025,6 +1020,7 @@ class _Axis:
                 [26, 16, 13, 13, 9, 10, 8, 11, 14, 14, 44])
         r = 5
         first = r
+        gov_range = f"$F${first}:$F${first + len(self.report.checks) - 1}"
         for ck in self.report.checks:
             vkey, lkey = self._CHECK_CELLS.get(ck.key, (None, None))
             _text(ws.cell(r, 1), ck.name)
@@ -1045,7 +1041,8 @@ class _Axis:
                 m.number_format = "0.0%"
                 self.book.name(self.n(f"margin_{ck.key}"), _ref(ws.title, "F", r))
                 ws.cell(r, 7, f'=IF(F{r}>=0,"pass","FAIL")')
-                ws.cell(r, 8, f'=IF(F{r}=MIN($F${first}:$F${first + len(self.report.checks) - 1}),'
+                # one governing row: the first of the least margins (margins.governing_index)
+                ws.cell(r, 8, f'=IF(ROW()-{first - 1}=MATCH(MIN({gov_range}),{gov_range},0),'
                               f'"governing","")')
             else:
                 _text(ws.cell(r, 7), "info")
@@ -1064,15 +1061,17 @@ class _Axis:
         g.font = Font(bold=True)
         self.book.name(self.n("governing"), _ref(ws.title, "B", r + 1))
         _text(ws.cell(r + 2, 1), "all checks pass").font = Font(bold=True)
-        ws.cell(r + 2, 2, f'=IF(COUNTIF($G${first}:$G${last},"FAIL")=0,"yes","NO")')
+        # every row a pass (or info): a check that is an error (a mistyped input) is no pass
+        res = f"$G${first}:$G${last}"
+        ws.cell(r + 2, 2, f'=IF(COUNTIF({res},"pass")+COUNTIF({res},"info")=ROWS({res}),'
+                          f'"yes","NO")')
         self.book.name(self.n("passed"), _ref(ws.title, "B", r + 2))
         res = f"G{first}:G{last}"
         ws.conditional_formatting.add(res, FormulaRule(formula=[f'G{first}="pass"'],
                                                        fill=_GREEN))
         ws.conditional_formatting.add(res, FormulaRule(formula=[f'G{first}="FAIL"'], fill=_RED))
         ws.conditional_formatting.add(f"A{first}:H{last}", FormulaRule(
-            formula=[f'AND(ISNUMBER($F{first}),$F{first}=MIN({rng}))'], fill=_GOV,
-            font=Font(bold=True)))
+            formula=[f'$H{first}="governing"'], fill=_GOV, font=Font(bold=True)))
         ws.print_area = f"A1:K{r + 2}"
         ws.page_setup.orientation = "landscape"
         ws.sheet_properties.pageSetUpPr.fitToPage = True
@@ -1098,21 +1097,21 @@ class _Axis:
             r = 6 + k
             length = I("installation.buckling_length") * f
             ws.cell(r, 1, "=" + (length / lsize).text)
-            ws.cell(r, 2, "=" + (_x(permissible_column_load.excel(
+            ws.cell(r, 2, "=" + (permissible_column_load.expr(
                 constant=E("buckling_constant"), factor=E("fixity_buckling"),
                 root_diameter=I("screw.root_diameter"), length=length,
-                safety_factor=I("installation.buckling_safety"))) / fsize).text)
+                safety_factor=I("installation.buckling_safety")) / fsize).text)
             span = I("installation.speed_span") * f
             ws.cell(r, 6, "=" + (span / lsize).text)
-            whirl = _x(_whirl.excel(constant=E("speed_constant"),
+            whirl = _whirl.expr(constant=E("speed_constant"),
                                     factor=E("fixity_critical_speed"),
-                                    root_diameter=I("screw.root_diameter"), length=span))
+                                    root_diameter=I("screw.root_diameter"), length=span)
             if self.ball:
-                perm = _x(_permissible.excel(critical=whirl,
+                perm = _permissible.expr(critical=whirl,
                                              margin=I("installation.speed_margin"),
-                                             dn_speed=E("dn_speed")))
+                                             dn_speed=E("dn_speed"))
             else:
-                perm = _x(_allowable.excel(critical=whirl, margin=I("installation.speed_margin")))
+                perm = _allowable.expr(critical=whirl, margin=I("installation.speed_margin"))
             ws.cell(r, 7, "=" + (perm / wsize).text)
             for j in (1, 2, 6, 7):
                 ws.cell(r, j).number_format = "0.00"

@@ -23,19 +23,31 @@ import math
 
 import numpy as np
 
-__all__ = ["Expr", "formula", "FORMULAS", "pi", "sqrt", "minimum", "maximum", "where", "absolute",
-           "sin", "cos", "total", "sumproduct", "peak_abs", "largest", "excel_number"]
+__all__ = ["Expr", "formula", "pi", "sqrt", "minimum", "maximum", "where", "absolute", "sin",
+           "cos", "range_abs", "total", "sumproduct", "peak_abs", "largest", "round_to", "excel_number"]
 
 # precedence of Excel operators, low to high
 _CMP, _ADD, _MUL, _NEG, _POW, _ATOM = 1, 2, 3, 4, 5, 6
 
-FORMULAS = {}
 pi = math.pi
 
 
 def excel_number(x):
-    """Excel text for a number, exact to double precision (``1.403E+7``, signed exponent)."""
+    """Excel text for a number, exact to double precision (``1.403E+7``, signed exponent).
+
+    A spreadsheet has no infinity and no NaN: those are refused, not written as text that a
+    spreadsheet would read as a name (``INF``) or an error.
+
+    >>> excel_number(14.03e6)
+    '14030000'
+    >>> excel_number(float("inf"))
+    Traceback (most recent call last):
+    ...
+    ValueError: a formula cannot hold the number inf
+    """
     x = float(x)
+    if not math.isfinite(x):
+        raise ValueError(f"a formula cannot hold the number {x!r}")
     if x == math.pi:
         return "PI()"
     if x.is_integer() and abs(x) < 1e15:
@@ -90,6 +102,10 @@ class Expr:
     def __le__(self, o): return self._bin("<=", o, _CMP)
     def __gt__(self, o): return self._bin(">", o, _CMP)
     def __ge__(self, o): return self._bin(">=", o, _CMP)
+    # == and != write Excel's = and <> (a kernel's comparison, not Python identity)
+    def __eq__(self, o): return self._bin("=", o, _CMP)
+    def __ne__(self, o): return self._bin("<>", o, _CMP)
+    __hash__ = None
 
     def __neg__(self):
         # Excel binds unary minus tighter than ^, so -x^2 would square -x: keep brackets
@@ -118,6 +134,18 @@ def sqrt(x):
 
 def absolute(x):
     return _call("ABS", x) if _is_expr(x) else np.abs(x)
+
+
+def range_abs(x):
+    """Element-wise |x| of a cell range inside ``SUMPRODUCT``: ``x*((x>0)-(x<0))`` in Excel,
+    since Gnumeric gives #VALUE! for ``ABS()`` of a range there (LibreOffice does not).
+
+    >>> range_abs(Expr("w")).text
+    'w*((w>0)-(w<0))'
+    """
+    if _is_expr(x):
+        return x * ((x > 0) - (x < 0))
+    return np.abs(x)
 
 
 def sin(x):
@@ -180,8 +208,21 @@ def where(cond, a, b):
     return _call("IF", cond, a, b) if _is_expr(cond, a, b) else np.where(cond, a, b)
 
 
+def round_to(x, digits):
+    """``x`` rounded to ``digits`` decimals: ``ROUND()`` in Excel.
+
+    Python rounds an exact half to even, Excel away from zero; the two differ only on a value
+    that lies exactly half-way at that decimal, which a computed double practically never does.
+
+    >>> round_to(Expr("m"), 9).text
+    'ROUND(m,9)'
+    """
+    return _call("ROUND", x, digits) if _is_expr(x) else np.round(x, digits)
+
+
 def formula(kernel):
-    """Register ``kernel`` and give it ``.excel(**cells)`` that returns its formula text.
+    """Give ``kernel`` ``.expr(**cells)``, the :class:`Expr` it computes from those cells (to
+    compose into a larger formula), and ``.excel(**cells)``, that expression as formula text.
 
     Scalars come back as Python floats, arrays as arrays.
     """
@@ -196,15 +237,21 @@ def formula(kernel):
             return float(out)
         return out
 
-    def excel(**cells):
+    def expr(**cells):
         missing = set(params) - set(cells)
         if missing:
             raise TypeError(f"{kernel.__name__}.excel() needs cells for {sorted(missing)}")
-        out = kernel(**{p: c if isinstance(c, Expr) else Expr(c) for p, c in cells.items()})
-        return "=" + Expr.wrap(out).text
+        unknown = set(cells) - set(params)
+        if unknown:
+            raise TypeError(f"{kernel.__name__}() has no parameters {sorted(unknown)}")
+        return Expr.wrap(kernel(**{p: c if isinstance(c, Expr) else Expr(c)
+                                   for p, c in cells.items()}))
 
+    def excel(**cells):
+        return "=" + expr(**cells).text
+
+    evaluate.expr = expr
     evaluate.excel = excel
     evaluate.params = params
     evaluate.kernel = kernel
-    FORMULAS[kernel.__name__] = evaluate
     return evaluate

@@ -8,7 +8,7 @@ import numpy as np
 from . import checks
 from .data import table
 from .errors import InputError, UnknownNameError
-from .formula import absolute, formula, maximum, pi, sumproduct, total
+from .formula import formula, maximum, pi, range_abs, sumproduct, total
 
 __all__ = ["EQUIVALENT_LOAD_METHODS", "equivalent_load", "life_revolutions", "life_hours",
            "life_distance", "required_dynamic_rating", "reliability_factor", "load_factors",
@@ -33,13 +33,13 @@ def _equivalent_per_direction(forces, distances):
 @formula
 def _equivalent_all_phase(forces, distances):
     """One cube mean of |F| over every phase, weighted by distance."""
-    return (sumproduct(absolute(forces) ** 3, distances) / total(distances)) ** (1 / 3)
+    return (sumproduct(range_abs(forces) ** 3, distances) / total(distances)) ** (1 / 3)
 
 
 @formula
 def _time_mean(values, times):
     """Time-weighted mean of |x| over a cycle, Σ|x_i| t_i / Σ t_i."""
-    return sumproduct(absolute(values), times) / total(times)
+    return sumproduct(range_abs(values), times) / total(times)
 
 
 @formula

@@ -49,7 +49,8 @@ from .errors import InputError
 from .life import equivalent_load, life_hours, life_revolutions, mean_speed
 from .motion import phases
 from .resolution import linear_resolution
-from .sizing import Installation, _phase_screw_speed, margin_above, margin_below, size_axis
+from . import margins
+from .sizing import Installation, _phase_screw_speed, size_axis
 from .speed import _allowable, _loaded_whirl, _screw_speed, critical_speed_article, \
     critical_speed_beam, dn_speed_limit
 from .stiffness import shaft_stiffness
@@ -81,14 +82,9 @@ def _with_case_screw(screws, own):
 
 
 def _margin(value, limit, sense):
-    """Check.margin over arrays: -inf (max) or +inf (min) where the limit is 0."""
+    """:func:`leadscrew.margins.margin` over candidates (value and limit broadcast)."""
     value, limit = np.broadcast_arrays(np.asarray(value, float), np.asarray(limit, float))
-    out = np.full(value.shape, -np.inf if sense == "max" else np.inf)
-    ok = limit != 0
-    f = margin_below if sense == "max" else margin_above
-    with np.errstate(invalid="ignore", divide="ignore"):
-        out[ok] = f(value[ok], limit[ok])
-    return out
+    return margins.margin(value, limit, sense)
 
 
 def catalogue_candidates(selection, length):

@@ -19,6 +19,7 @@ from .backlash import _effective_backlash, _flank_sign, flank_held, preload_drag
 from .data import material
 from .drive import Motor, drive_torques, screw_inertia as cylinder_inertia
 from .errors import InputError
+from .margins import governing_index, margin, passes
 from .formula import absolute, formula, maximum, minimum, pi, sin
 from .life import EQUIVALENT_LOAD_METHODS, _revolutions_in, equivalent_load, life_distance, \
     life_hours, life_revolutions, mean_speed, reliability_factor, required_dynamic_rating
@@ -41,18 +42,6 @@ SCREW_KINDS = ("ball", "acme", "trapezoidal")
 #: 'article': the article's constants 14.03e6 psi and 4.76e6 rpm·in; 'euler': Euler's column
 #: and the beam formula from the material's modulus and density.
 FORMS = ("article", "euler")
-
-
-@formula
-def margin_below(value, limit):
-    """Unused fraction of a limit the value must not exceed, (limit − value)/limit."""
-    return (limit - value) / limit
-
-
-@formula
-def margin_above(value, limit):
-    """Fraction by which the value exceeds a limit it must reach, (value − limit)/limit."""
-    return (value - limit) / limit
 
 
 @formula
@@ -265,15 +254,12 @@ class Check:
 
     @property
     def margin(self):
-        if self.limit is None:
-            return None
-        if self.sense == "max":
-            return margin_below(self.value, self.limit) if self.limit else -math.inf
-        return margin_above(self.value, self.limit) if self.limit else math.inf
+        """The unused fraction of the limit (:func:`leadscrew.margins.margin`)."""
+        return margin(self.value, self.limit, self.sense)
 
     @property
     def passed(self):
-        return None if self.limit is None else self.margin >= 0
+        return passes(self.margin)
 
 
 @dataclass(frozen=True)
@@ -293,8 +279,8 @@ class SizingReport:
     @property
     def governing(self):
         """The check with the least margin."""
-        rated = [c for c in self.checks if c.limit is not None]
-        return min(rated, key=lambda c: c.margin) if rated else None
+        k = governing_index([c.margin for c in self.checks])
+        return None if k is None else self.checks[k]
 
     def check(self, key):
         for c in self.checks:
