@@ -7,7 +7,8 @@ from leadscrew import InputError
 
 def test_lead_deviation_by_class_and_standard_aliases():
     from leadscrew.accuracy import error_budget, lead_deviation
-    # ISO 3408 transport class 7: ep = (lu / 300 mm) * 52 um (screw-data.md sec. 5)
+    # ISO 3408-3 transport class 7: ep = (lu / 300 mm) * 52 um (v300p as tabulated in HIWIN
+    # Ballscrews & Accessories BS-08-2-EN, Table 3.3; ep rule: formula F 3.1 there)
     assert lead_deviation(0.9, "7", "ISO 3408") == pytest.approx(3 * 52e-6)
     assert lead_deviation(0.9, "7", "ISO 3408-3") == lead_deviation(0.9, "7", "ISO 3408")
     # JIS C5 positioning: 800-1000 mm band, ep = 40 um (Misumi)

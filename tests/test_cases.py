@@ -69,7 +69,7 @@ def test_examples_present():
 
 def test_thk_transfer_matches_published_chain():
     # THK General Catalog, Ball Screw, selection example "high-speed transfer equipment"
-    # (screw-data.md sec. 8): buckling 15,500 N, critical speed 2180 rpm, DN 3370 rpm,
+    # (horizontal): buckling 15,500 N, critical speed 2180 rpm, DN 3370 rpm,
     # equivalent load 225 N, life 4.1e9 rev, J 3.39e-3 kg*m^2, T_rms 1305 N*mm.
     r = load_case(CASES / "thk_transfer.toml").report()
     q = {k: v[0] for k, v in r.quantities.items()}

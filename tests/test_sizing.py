@@ -1,4 +1,8 @@
-"""The duty cycle and the sizing report, against THK's worked chain (screw-data.md sec. 8)."""
+"""The duty cycle and the sizing report, against THK's worked chain.
+
+Source: THK General Catalog, Ball Screw, selection example "High-speed Transfer Equipment"
+(horizontal), model WTF2040-2.
+"""
 
 import math
 from dataclasses import replace
@@ -19,7 +23,7 @@ from leadscrew.units import g, kg_cm2, mm, rpm
 
 @pytest.fixture
 def thk():
-    """THK high-speed transfer equipment: inputs as published (screw-data.md sec. 8)."""
+    """THK high-speed transfer equipment: inputs as published in THK's example."""
     axis = Axis(80, friction=0.003, guide_resistance=15)
     profile = MoveProfile(1000 * mm, 1.0, ramp_time=0.15, dwell=2.6)
     screw = Screw("ball", "WTF2040-2", 20 * mm, 17.5 * mm, 40 * mm, 1200 * mm,
@@ -67,7 +71,8 @@ def test_thk_uniform_friction_torque(thk):
 def test_thk_equivalent_load_methods(thk):
     axis, profile, *_ = thk
     t = phases(axis, profile)
-    # 225 N per direction (THK); a single all-phase cube mean gives 283.5 N (screw-data.md sec. 8)
+    # 225 N per direction (THK's method); a single all-phase cube mean over the same phases
+    # gives 283.5 N
     assert equivalent_load(t.forces, t.distances) == pytest.approx(225, abs=0.5)
     assert equivalent_load(t.forces, t.distances, "all-phase") == pytest.approx(283.5, abs=0.5)
 

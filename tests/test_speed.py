@@ -12,7 +12,7 @@ from leadscrew.supports import SUPPORT_CASES
 from leadscrew.thrust import buckling_load_euler
 from leadscrew.units import inch, lb_in3, mm, psi, rpm
 
-G_IN = 386.09  # in/s^2, screw-data.md sec. 1
+G_IN = 386.09  # in/s^2: standard gravity 9.80665 m/s^2 (3rd CGPM, 1901) over 0.0254 m/in
 
 
 def test_article_rpm_rule():
@@ -22,7 +22,8 @@ def test_article_rpm_rule():
 
 
 def test_speed_constant_from_modulus_and_density():
-    # screw-data.md sec. 1: (60/2pi)(pi^2/4) sqrt(E g / w), w = 0.283 lb/in^3:
+    # pinned-pinned beam (Blevins, Formulas for Natural Frequency and Mode Shape, 1979,
+    # table 8-1, I/A = d^2/16): (60/2pi)(pi^2/4) sqrt(E g / w), w = 0.283 lb/in^3, by hand:
     # 4.69e6 at E = 29e6 psi, 4.77e6 at E = 30e6 psi
     for E, published in [(29e6, 4.69e6), (30e6, 4.77e6)]:
         K = critical_speed_constant(E * psi, 0.283 * lb_in3) / (rpm * inch)
@@ -32,8 +33,8 @@ def test_speed_constant_from_modulus_and_density():
 
 
 def test_white_paper_critical_speed_cross_check():
-    # screw-data.md sec. 1, "10 steps to optimal ball screw selection": 100-in screw, 1-in root:
-    # near 18 Hz fixed-fixed, near 8 Hz supported-supported
+    # white paper "10 Steps to Achieve Optimal Ball Screw Selection", step 7: a 100-in screw
+    # of 1-in root runs near 18 Hz fixed-fixed, near 8 Hz supported-supported
     ff = critical_speed_article(1 * inch, 100 * inch, "fixed-fixed") / (2 * np.pi)
     ss = critical_speed_article(1 * inch, 100 * inch, "supported-supported") / (2 * np.pi)
     assert ff == pytest.approx(18, abs=0.5)
@@ -49,7 +50,8 @@ def test_machinerys_handbook_constants():
 
 
 def test_thk_wtf2040_critical_speed_and_dn_limit():
-    # screw-data.md sec. 8: 2180 rpm (lambda1 = 3.927, fixed-supported, 1100 mm, 0.8 folded in)
+    # THK General Catalog, Ball Screw, selection example "High-speed Transfer Equipment":
+    # 2180 rpm (lambda1 = 3.927, fixed-supported, 1100 mm, 0.8 folded in)
     # and DN limit 70,000 / 20.75 = 3370 rpm
     N = allowable_speed(critical_speed_beam(17.5 * mm, 1100 * mm, "fixed-supported",
                                             modulus=206e9, density=7850, convention="thk"))

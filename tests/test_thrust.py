@@ -29,7 +29,8 @@ def test_article_printed_torque_formula_is_pi_too_large():
 
 
 def test_article_buckling_constant_implies_29e6_psi():
-    # screw-data.md sec. 1: pi^3 E / 64 with E = 29.0e6 psi is 14.05e6; the article uses 14.03e6
+    # Euler's column with I = pi d^4 / 64 (Timoshenko & Gere, Theory of Elastic Stability,
+    # 2nd ed. 1961, sec. 2.1): pi^3 E / 64 with E = 29.0e6 psi is 14.05e6; the article uses 14.03e6
     assert buckling_constant(29.0e6 * psi) / psi == pytest.approx(14.05e6, rel=5e-4)
     assert modulus_from_buckling_constant() / psi == pytest.approx(29.0e6, rel=0.005)
 
@@ -41,15 +42,16 @@ def test_article_form_against_hand_calculation():
 
 
 def test_thk_buckling_of_wtf2040_fixed_fixed():
-    # screw-data.md sec. 8 (THK high-speed transfer): 15,500 N; eta2 = 20 gives 20*17.5^4/1100^2*1e4
+    # THK General Catalog, Ball Screw, selection example "High-speed Transfer Equipment":
+    # 15,500 N; eta2 = 20 gives 20*17.5^4/1100^2*1e4
     P = buckling_load_euler(17.5 * mm, 1100 * mm, "fixed-fixed", modulus=206e9,
                             convention="thk", safety_factor=2)
     assert P == pytest.approx(15_500, rel=0.005)
 
 
 def test_hiwin_buckling_constant():
-    # screw-data.md sec. 2: HIWIN Fk = 4.072e5 fk dk^4/ls^2 (N, mm), fk = 1 for fixed-fixed,
-    # which is Euler with E = 2.1e5 N/mm^2 (4 * pi^3 * 2.1e5 / 64 = 4.069e5)
+    # HIWIN Ball Screws Technical Information, buckling load: Fk = 4.072e5 fk dk^4/ls^2 (N, mm),
+    # fk = 1 for fixed-fixed, which is Euler with E = 2.1e5 N/mm^2 (4 * pi^3 * 2.1e5 / 64 = 4.069e5)
     P = buckling_load_euler(20 * mm, 1000 * mm, "fixed-fixed", modulus=2.1e11, convention="hiwin")
     assert P == pytest.approx(4.072e5 * 20**4 / 1000**2, rel=0.002)
 

@@ -23,8 +23,10 @@ from leadscrew.thrust import (buckling_constant, buckling_load_euler, drive_torq
 from leadscrew.units import deg, inch, kg_cm2, lb_in3, lbf, lbf_in, mm, psi, rpm
 
 ARTICLE = "Machine Design (2009), the article"
-SD = "screw-data.md"
-THK = "THK transfer example (screw-data.md sec. 8)"
+EULER = "Euler column, I = πd⁴/64 (Timoshenko & Gere 1961): check of the article's 14.03e6"
+BEAM = "Pinned beam, Blevins (1979) table 8-1: check of the article's 4.76e6"
+WHITE_PAPER = "White paper '10 Steps to Achieve Optimal Ball Screw Selection', step 7"
+THK = "THK General Catalog, Ball Screw: example 'High-speed Transfer Equipment'"
 
 
 def _thk_cycle():
@@ -52,13 +54,13 @@ def rows():
          modulus_from_buckling_constant() / psi, 0.005),
         (ARTICLE + " (reader's letter)", "modulus implied by 4.76e6 (0.283 lb/in³)", "psi",
          30e6, modulus_from_speed_constant(density=0.283 * lb_in3) / psi, 0.005),
-        (SD + " sec. 1", "π³E/64 at E = 29.0e6 psi", "psi", 14.05e6,
+        (EULER, "π³E/64 at E = 29.0e6 psi", "psi", 14.05e6,
          buckling_constant(29e6 * psi) / psi, 0.0005),
-        (SD + " sec. 1", "speed constant at E = 30e6 psi", "rpm·in", 4.77e6,
+        (BEAM, "speed constant at E = 30e6 psi", "rpm·in", 4.77e6,
          critical_speed_constant(30e6 * psi, 0.283 * lb_in3) / (rpm * inch), 0.0015),
-        (SD + " sec. 1 (white paper)", "critical speed, 1-in root, 100 in, fixed-fixed", "Hz",
+        (WHITE_PAPER, "critical speed, 1-in root, 100 in, fixed-fixed", "Hz",
          18, critical_speed_article(inch, 100 * inch, "fixed-fixed") / (2 * math.pi), 0.03),
-        (SD + " sec. 1 (white paper)", "critical speed, 1-in root, 100 in, supported", "Hz",
+        (WHITE_PAPER, "critical speed, 1-in root, 100 in, supported", "Hz",
          8, critical_speed_article(inch, 100 * inch, "supported-supported") / (2 * math.pi),
          0.03),
         (THK, "axial load, accelerating", "N", 550, t.forces[0], 0.002),

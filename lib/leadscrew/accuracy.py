@@ -188,7 +188,8 @@ def lead_deviation(travel, grade, standard=None):
     References
     ----------
     .. [1] ISO 3408-3:2006, Ball screws - Acceptance conditions and acceptance tests.
-    .. [2] JIS B 1192-3:2018; Misumi technical data (screw-data.md sec. 5).
+    .. [2] JIS B 1192-3:2018; MISUMI technical data, lead accuracy of ball screws (JIS C5
+       by useful travel, C7 and C10 per 300 mm).
     """
     lu = checks.positive("travel", travel, "m")
     rows = _grade_rows(grade, standard)            # an unknown or ambiguous class: an error
@@ -229,7 +230,7 @@ def thermal_growth(length, delta_t, expansion=None):
 
     References
     ----------
-    .. [1] HIWIN Ball Screws Technical Information, thermal expansion (screw-data.md sec. 4).
+    .. [1] HIWIN Ball Screws Technical Information, thermal expansion.
     """
     L = checks.non_negative("length", length, "m")
     dT = checks.finite("delta_t", delta_t, "K")

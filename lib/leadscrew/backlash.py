@@ -168,7 +168,7 @@ def preload_drag_torque(preload, lead, torque_coefficient=None, *, efficiency=0.
 
     References
     ----------
-    .. [1] HIWIN Ball Screws Technical Information, preload torque (screw-data.md sec. 4).
+    .. [1] HIWIN Ball Screws Technical Information, preload torque.
     """
     F = checks.non_negative("preload", preload, "N")
     l = checks.positive("lead", lead, "m")
@@ -195,7 +195,8 @@ def preload_lost_load(preload):
 
     References
     ----------
-    .. [1] HIWIN Ball Screws Technical Information (screw-data.md sec. 4).
+    .. [1] HIWIN Ball Screws Technical Information, preload: the external load at which a
+       double-nut preload is lost.
     """
     F = checks.positive("preload", preload, "N")
     return _lost(F)

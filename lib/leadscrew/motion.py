@@ -360,8 +360,9 @@ def phases(axis, profile, lead=None):
 
     Examples
     --------
-    THK's high-speed transfer axis (screw-data.md sec. 8): 80 kg, 1 m/s, 0.15 s ramps,
-    μ = 0.003, 15 N guide resistance: 550 / 17 / -516 N out:
+    THK's high-speed transfer axis (THK General Catalog, Ball Screw, selection example
+    "High-speed Transfer Equipment"): 80 kg, 1 m/s, 0.15 s ramps, μ = 0.003, 15 N guide
+    resistance: 550 / 17 / -516 N out:
 
     >>> t = phases(Axis(80, friction=0.003, guide_resistance=15),
     ...            MoveProfile(1.0, 1.0, ramp_time=0.15, dwell=2.6))

@@ -192,7 +192,7 @@ def critical_speed_constant(modulus, density):
     >>> round(critical_speed_constant(30e6 * psi, 0.283 * lb_in3) / (rpm * inch) / 1e6, 2)
     4.77
 
-    Source: Blevins, Formulas for Natural Frequency and Mode Shape (1979), table 8-1 (pinned-pinned beam, I/A = d²/16); screw-data.md sec. 1.
+    Source: Blevins, Formulas for Natural Frequency and Mode Shape (1979), table 8-1 (pinned-pinned beam, I/A = d²/16).
     """
     E = checks.positive("modulus", modulus, "Pa")
     rho = checks.positive("density", density, "kg/m³")

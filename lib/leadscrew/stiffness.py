@@ -49,8 +49,7 @@ def shaft_stiffness(root_diameter, nut_distance, supports="fixed-supported", spa
 
     References
     ----------
-    .. [1] HIWIN Ball Screws Technical Information, stiffness of the screw shaft
-       (screw-data.md sec. 4).
+    .. [1] HIWIN Ball Screws Technical Information, stiffness of the screw shaft.
     """
     d = checks.positive("root_diameter", root_diameter, "m")
     l1 = checks.positive("nut_distance", nut_distance, "m")
@@ -79,7 +78,7 @@ def series_stiffness(*stiffnesses):
     >>> round(series_stiffness(100e6, 400e6, 1000e6) / 1e6, 1)
     74.1
 
-    Source: HIWIN Ball Screws Technical Information, axial rigidity of the feed system (screw-data.md sec. 4).
+    Source: HIWIN Ball Screws Technical Information, axial rigidity of the feed system.
     """
     parts = [checks.positive(f"stiffnesses[{i}]", k, "N/m")
              for i, k in enumerate(stiffnesses) if k is not None]

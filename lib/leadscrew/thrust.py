@@ -167,7 +167,7 @@ def buckling_constant(modulus):
     >>> round(buckling_constant(29.0e6 * psi) / psi / 1e6, 2)
     14.05
 
-    Source: Euler's column with I = π·d⁴/64 (Timoshenko & Gere, Theory of Elastic Stability, sec. 2.1); screw-data.md sec. 1.
+    Source: Euler's column with I = π·d⁴/64 (Timoshenko & Gere, Theory of Elastic Stability, 2nd ed. 1961, sec. 2.1).
     """
     return euler_constant(checks.positive("modulus", modulus, "Pa"))
 
