@@ -985,7 +985,8 @@ class SectionView:
                                          _figure_png(schematic), width="55%"))
         chart = review.margin_chart(checks)
         if chart is not None:
-            figures.append(review.Figure("Margin of every check (governing outlined)", chart))
+            figures.append(review.Figure("Margin of every check (governing outlined)", chart,
+                                         width="82%"))
         return review.Part(inputs=inputs, checks=checks, results=review.results_from_rows(
             rows, u), figures=tuple(figures))
 
@@ -2085,6 +2086,15 @@ class SizingView(SectionView):
         self._auto_name = "sizing.xlsx"     # the file name the view proposes
         self._picking = False
         self._set_axis_options(axis)
+        self._adding = False         # a case file is being added to the drop-down
+        self.upload = widgets.FileUpload(accept=".toml", multiple=False,
+                                         description="Open a case file (.toml)",
+                                         layout=widgets.Layout(width="230px"))
+        self.upload.add_class("ls-upload")
+        self.upload_status = widgets.HTML()
+        self.upload_status.add_class("ls-upload-status")
+        self.upload_error = None
+        self.upload.observe(self._uploaded, names="value")
         super().__init__(units or self.case.units)
         self.table.add_class("ls-sizing")
         self.case_choice.observe(self._case_changed)
@@ -2164,7 +2174,71 @@ class SizingView(SectionView):
         c["supports"].value = "case"
         c["kinds"].value = "case"
 
+    #: the largest case file an upload takes [bytes] (the examples are 1-3 kB)
+    MAX_UPLOAD = 256 * 1024
+
+    def _uploaded(self, change):
+        files = change["new"]
+        if not files:
+            return
+        with self.output:
+            item = files[0]
+            try:
+                self.add_case_text(bytes(item["content"]), item.get("name") or "uploaded.toml")
+            finally:
+                self.upload.value = ()      # the same file can be chosen again
+
+    def add_case_text(self, content, name):
+        """Read an uploaded case file (``content``: bytes or text, ``name``: its file name),
+        add it to the case drop-down and choose it. A file the library refuses leaves the
+        view as it was and shows the library's message in ``upload_status``
+        (``upload_error``); returns the :class:`~leadscrew.cases.Case` or None."""
+        shown = Path(str(name).replace("\\", "/")).name or "uploaded.toml"
+        try:
+            if len(content) > self.MAX_UPLOAD:
+                raise InputError(shown, f"{len(content):,} bytes", f"must be a case file of at "
+                                 f"most {self.MAX_UPLOAD // 1024} kB", unit="")
+            if isinstance(content, (bytes, bytearray, memoryview)):
+                try:
+                    content = bytes(content).decode("utf-8-sig")
+                except UnicodeDecodeError:
+                    raise InputError(shown, "not UTF-8 text", "must be a UTF-8 TOML case file",
+                                     unit="") from None
+            case = loads_case(content, source=shown)
+            case.axis(next(iter(case.axes)))
+        except InputError as err:
+            return self._upload_failed(str(err))
+        except Exception as err:          # a library bug must not show a traceback either
+            return self._upload_failed(f"{shown}: could not be read ({type(err).__name__}: "
+                                       f"{err})")
+        key = f"uploaded/{safe_filename(shown, '.toml', 'case')}"
+        self._cases[key] = case
+        label = f"{case.name}  ({shown}, uploaded)"
+        options = [o for o in self.case_choice.input.options if o[1] != key] + [(label, key)]
+        self._adding = True
+        try:
+            self.case_choice.input.options = options
+            self.case_choice.value = key
+        finally:
+            self._adding = False
+        self._case_changed(None)
+        self.upload_error = None
+        axes = (f"axes {', '.join(case.axes)}" if case.machine else "one axis")
+        self.upload_status.value = _message(
+            f"opened <code>{html.escape(shown)}</code>: {html.escape(case.name)} ({axes}, "
+            f"{'inch-pound' if case.units == 'inch' else 'metric'} units); it is the chosen "
+            "case", ok=True)
+        return case
+
+    def _upload_failed(self, text):
+        self.upload_error = text
+        self.upload_status.value = _message(html.escape(text) + " — the case shown is "
+                                            "unchanged.")
+        return None
+
     def _case_changed(self, change):
+        if self._adding:
+            return
         with self.output:
             self._quiet = True
             try:
@@ -2306,6 +2380,13 @@ class SizingView(SectionView):
         return frame.drop(columns=drop)
 
     def _show_phases(self, rep):
+        self.phase_table.value = render_frame(
+            self.phase_frame(rep),
+            caption="Duty cycle of the chosen screw: the eight phases of a round trip")
+
+    def phase_frame(self, rep=None):
+        """The duty cycle of the chosen screw (``rep``: its report) in the view's units."""
+        rep = rep or self.result["report"]
         u = self.units
         frame = rep.phase_table.to_frame()
         out = frame[[]].copy()
@@ -2316,8 +2397,7 @@ class SizingView(SectionView):
         if rep.drive is not None:
             out[f"motor torque [{u.label('torque')}]"] = u.to_display(rep.drive.torque,
                                                                        "torque")
-        self.phase_table.value = render_frame(
-            out, caption="Duty cycle of the chosen screw: the eight phases of a round trip")
+        return out
 
     def _candidate_changed(self, change):
         if self._picking or self.result is None or change["new"] in (None, -1):
@@ -2390,6 +2470,74 @@ class SizingView(SectionView):
                     quantity=case.quantity, notes=notes, machine=case.machine)
         return axes, meta, candidates
 
+    def export_case(self):
+        """The case file's :class:`~leadscrew.cases.Case` with the chosen axis as edited in
+        the view and the chosen candidate as its screw (its supports as the installation's),
+        in the view's units; a machine's other axes as in the file."""
+        x = self.read_inputs()
+        r = self.compute(x)
+        screw, inst = r["selection"].candidate(r["chosen"])
+        edited = replace(r["axis_case"], screw=screw, installation=inst)
+        axes = dict(self.case.axes)
+        axes[self.axis_choice.value] = edited
+        return replace(self.case, axes=axes, units=self.units.name)
+
+    report_source = "notebook 07_sizing"
+
+    def review_part(self):
+        """The review report's :class:`leadscrew.review.Part` of the chosen candidate: the
+        axis as edited with its screw (as the case file writes it), what was screened, every
+        check of its :class:`~leadscrew.sizing.SizingReport` (the governing one marked), its
+        quantities, the margin chart, the duty cycle and the top of the ranking."""
+        r, u = self.result, self.units
+        rep, sel = r["report"], r["selection"]
+        screw, inst = sel.candidate(r["chosen"])
+        rank = int(np.nonzero(r["order"] == r["chosen"])[0][0]) + 1
+        c = self.controls
+        screened = (
+            review.Line("candidate sized", screw.designation, "",
+                        f"rank {rank} of {sel.count} screened, {sel.passed_count} pass"),
+            review.Line("end supports screened", next(
+                lab for lab, v in c["supports"].input.options if v == c["supports"].value)),
+            review.Line("screw kinds screened", next(
+                lab for lab, v in c["kinds"].input.options if v == c["kinds"].value)))
+        edited = replace(r["axis_case"], screw=screw, installation=inst)
+        checks = review.checks_from_report(rep, u)
+        chart = review.margin_chart(checks)
+        frame = self.candidates_frame(r)
+        keep = [k for k in frame.columns if not k.startswith(("screw speed", "life", "RMS"))]
+        top = frame[keep].head(10)
+        title = f"axis {self.axis_choice.value}: {screw.designation}" if self.case.machine \
+            else ""
+        return review.Part(
+            title=title, inputs=screened + review.case_inputs(edited, u), checks=checks,
+            results=review.quantities_from_report(rep, u),
+            figures=(review.Figure("Margin of every check of the chosen screw (governing "
+                                   "outlined)", chart, width="82%"),) if chart else (),
+            tables=(review.table_from_frame("Duty cycle of the chosen screw: the phases of a "
+                                            "round trip", self.phase_frame(rep)),
+                    review.table_from_frame(
+                        f"The ranking: top {len(top)} of {sel.count} candidates", top,
+                        percent=("margin",), status=("passed",),
+                        note="passing first, smallest screw first; the chosen rank is "
+                             f"{rank}")))
+
+    def review_report(self, notes=""):
+        """The review report (HTML text) of the chosen candidate, the case's notes and
+        ``notes`` under Notes."""
+        self.read_inputs()
+        if self.error:
+            raise InputError("inputs", "refused", f"must be valid for a report: {self.error}")
+        case = self.case
+        text = "\n\n".join(t for t in (notes.strip(), f"Case notes: {case.notes}"
+                                        if case.notes else "") if t)
+        return review.review_html(
+            case.name, [self.review_part()], revision=case.revision, date=case.date or "",
+            units=self.units, source=f"{self.report_source}, case file "
+            f"{Path(self.case_choice.value).name}" + (f", axis {self.axis_choice.value}"
+                                                      if case.machine else ""),
+            notes=text)
+
     def _layout(self):
         c = self.controls
         head = lambda t: widgets.HTML(f"<h4 style='margin:10px 0 2px'>{html.escape(t)}</h4>")  # noqa: E731
@@ -2400,7 +2548,10 @@ class SizingView(SectionView):
                                                      "supports", "kinds")])
         return widgets.VBox([
             head("1 · The case and its requirements"),
-            self.case_choice.widget, self.axis_choice.widget, self.unit_toggle,
+            widgets.HBox([self.case_choice.widget, self.upload],
+                         layout=widgets.Layout(flex_flow="row wrap", align_items="center",
+                                               grid_gap="0 12px")),
+            self.upload_status, self.axis_choice.widget, self.unit_toggle,
             widgets.HBox([motion, mount], layout=widgets.Layout(flex_flow="row wrap",
                                                                 grid_gap="0 24px")),
             self.message,
@@ -2408,5 +2559,5 @@ class SizingView(SectionView):
             self.candidates_table, self.candidate.widget,
             head("3 · The sizing sheet of the chosen screw"),
             self.table, self.phase_table,
-            head("4 · Export"),
+            head("4 · Take it away: the workbook, the case file, the review report"),
         ] + self._export_widgets() + [self.output])
