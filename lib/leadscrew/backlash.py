@@ -140,8 +140,15 @@ def _drag(preload, lead, kp):
     return kp * preload * lead / (2 * pi)
 
 
-def preload_drag_torque(preload, lead, torque_coefficient=None, *, efficiency=0.9,
-                        back_efficiency=0.8):
+#: forward and backward efficiency a preload's drag coefficient is taken from when none is given
+PRELOAD_EFFICIENCIES = (0.9, 0.8)
+#: the drag coefficient K_p = 1/η1 − η2 of those efficiencies (HIWIN's range is 0.1-0.3)
+PRELOAD_TORQUE_COEFFICIENT = 1 / PRELOAD_EFFICIENCIES[0] - PRELOAD_EFFICIENCIES[1]
+
+
+def preload_drag_torque(preload, lead, torque_coefficient=None, *,
+                        efficiency=PRELOAD_EFFICIENCIES[0],
+                        back_efficiency=PRELOAD_EFFICIENCIES[1]):
     r"""Drag torque that a nut preload adds to the drive.
 
     .. math::

@@ -63,6 +63,7 @@ from .life import EQUIVALENT_LOAD_METHODS
 from .motion import ORIENTATIONS, PHASE_NAMES, Axis, MoveProfile
 from .sizing import FORMS, SCREW_KINDS, Installation, Requirements, Screw, size_axis
 from .supports import SUPPORT_CASES, conventions, end_supports
+from .speed import DN_LIMIT
 from .thrust import nut_materials
 
 __all__ = ["CaseError", "UNITS", "parse_quantity", "Selection", "AxisCase", "Case",
@@ -334,7 +335,7 @@ class Selection:
     length: float = None
     designations: tuple = ()
     material: str = "steel"
-    dn_limit: float = 70_000
+    dn_limit: float = DN_LIMIT
     top: int = 10
 
 

@@ -31,7 +31,8 @@ from openpyxl.utils import get_column_letter, quote_sheetname
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.worksheet.datavalidation import DataValidation
 
-from .backlash import FLANKS, _drag, _effective_backlash, _flank_sign, preload_methods
+from .backlash import (FLANKS, PRELOAD_TORQUE_COEFFICIENT, _drag, _effective_backlash,
+                       _flank_sign, preload_methods)
 from .cases import _section_dict
 from .data import materials, table as _table
 from .drive import (Motor, _inertia_at_motor, _inertia_ratio, _motor_speed, _phase_power,
@@ -55,18 +56,16 @@ from .sizing import (FORMS, SCREW_KINDS, Installation, Requirements, Screw, _axi
                      _ratio, _required_static_rating, _thread_mean_diameter, size_axis)
 from .speed import (ARTICLE_SPEED_CONSTANT, _allowable, _beam_constant, _dn, _permissible,
                     _loaded_whirl, _screw_speed, _whirl)
-from .supports import SUPPORT_CASES, convention_table, conventions, end_supports
+from .supports import SUPPORT_CASES, convention_table, convention_used, conventions, end_supports
 from .thrust import (ARTICLE_BUCKLING_CONSTANT, _root_load, _static_safety, column_load,
                      euler_constant, permissible_column_load)
 from .stiffness import _in_series, _shaft
-from .threads import (ACME_HALF_ANGLE, TRAPEZOIDAL_HALF_ANGLE, _back_from_forward, _ball_backward,
+from .threads import (ACME_HALF_ANGLE, BALL_FRICTION, TRAPEZOIDAL_HALF_ANGLE, _back_from_forward, _ball_backward,
                       _ball_forward, _holding, _locks, _thread_backward, _thread_efficiency)
 from .units import UNIT_SYSTEMS, deg, unit_system
 
 __all__ = ["export_axes", "export_case", "read_inputs", "read_case", "INPUTS"]
 
-#: Preload drag coefficient K_p = 1/η1 − η2 with preload_drag_torque's default efficiencies.
-_PRELOAD_KP = 1 / 0.9 - 0.8
 _EXTRA_KINDS = {"dn": ("mm·rpm", 1.0)}
 
 _YELLOW = PatternFill("solid", fgColor="FFF9C4")
@@ -539,6 +538,8 @@ class _Axis:
         name = name or self.n(key)
         _text(ws.cell(r, 1), text)
         _text(ws.cell(r, 2), key)
+        if isinstance(formula_text, Expr):
+            formula_text = "=" + formula_text.text
         c = ws.cell(r, 3)
         c.value = formula_text
         c.number_format = _SCI
@@ -691,9 +692,8 @@ class _Axis:
             self.q(ws, f"material_{prop}", f"=INDEX(tab_material_{prop},MATCH("
                    f"{i('screw.material')},materials,0))", kind, f"screw material: {prop}")
         self.sub(ws, "Column buckling")
-        conv = (f'IF(AND({i("installation.form")}="euler",{i("installation.convention")}='
-                f'"article"),"euler",{i("installation.convention")})')
-        self.q(ws, "convention_used", "=" + conv, "text",
+        self.q(ws, "convention_used", convention_used.expr(
+            form=I("installation.form"), convention=I("installation.convention")), "text",
                "factor set used (Euler form: exact theory for 'article')")
         for kind, sup in (("buckling", "installation.buckling_supports"),
                           ("critical_speed", "installation.speed_supports")):
@@ -724,7 +724,8 @@ class _Axis:
         self.q(ws, "mean_diameter", _thread_mean_diameter.excel(
             nominal_diameter=I("screw.nominal_diameter"),
             root_diameter=I("screw.root_diameter")), "length", "thread mean diameter")
-        friction = Expr(f'IF({i("screw.friction")}="",0.005,{i("screw.friction")})')
+        friction = Expr(f'IF({i("screw.friction")}="",{excel_number(BALL_FRICTION)},'
+                        f'{i("screw.friction")})')
         ball = _ball_forward.expr(lead=I("screw.lead"),
                                       ball_center_diameter=I("screw.ball_center_diameter"),
                                       friction=friction)
@@ -740,7 +741,7 @@ class _Axis:
         self.q(ws, "preload_torque", "=" + where(
             Expr(f"{i('screw.preload')}>0"),
             _drag.expr(preload=I("screw.preload"), lead=I("screw.lead"),
-                           kp=_PRELOAD_KP), 0).text, "torque", rep["preload_torque"][2])
+                           kp=PRELOAD_TORQUE_COEFFICIENT), 0).text, "torque", rep["preload_torque"][2])
         self.sub(ws, "Holding, backlash, stiffness")
         moving = ph("direction") ** 2          # 1 on a moving phase, 0 on a dwell
         self.q(ws, "flank_sign", _flank_sign.excel(forces=ph("force"), moving=moving), "ratio",

@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 
-__all__ = ["Expr", "formula", "pi", "sqrt", "minimum", "maximum", "where", "absolute", "sin",
+__all__ = ["Expr", "formula", "pi", "sqrt", "minimum", "maximum", "where", "both", "absolute", "sin",
            "cos", "range_abs", "total", "sumproduct", "peak_abs", "largest", "round_to", "excel_number"]
 
 # precedence of Excel operators, low to high
@@ -73,10 +73,14 @@ class Expr:
 
     @staticmethod
     def wrap(x):
+        """``x`` as an expression: a number, TRUE/FALSE, or a text literal for a str (a cell
+        or a defined name is an ``Expr`` already)."""
         if isinstance(x, Expr):
             return x
         if isinstance(x, (bool, np.bool_)):
             return Expr("TRUE" if x else "FALSE")
+        if isinstance(x, str):
+            return Expr('"' + x.replace('"', '""') + '"')
         text = excel_number(x)
         return Expr(text, _ADD if text.startswith("-") else _ATOM)
 
@@ -203,6 +207,15 @@ def maximum(a, b):
     return _call("MAX", a, b) if _is_expr(a, b) else np.maximum(a, b)
 
 
+def both(a, b):
+    """Logical and: ``AND()`` in Excel.
+
+    >>> both(Expr("f") == "euler", Expr("c") == "article").text
+    'AND(f="euler",c="article")'
+    """
+    return _call("AND", a, b) if _is_expr(a, b) else np.logical_and(a, b)
+
+
 def where(cond, a, b):
     """``a`` where ``cond`` holds, else ``b``: ``IF()`` in Excel."""
     return _call("IF", cond, a, b) if _is_expr(cond, a, b) else np.where(cond, a, b)
@@ -232,7 +245,7 @@ def formula(kernel):
     def evaluate(*args, **kwargs):
         out = kernel(*args, **kwargs)
         if isinstance(out, np.ndarray) and out.ndim == 0:
-            return float(out)
+            return float(out) if out.dtype.kind in "fiub" else out.item()
         if isinstance(out, np.floating):
             return float(out)
         return out

@@ -283,10 +283,7 @@ def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=Non
     if supports is None:
         supports = ax.selection.supports or ((inst.buckling_supports, inst.speed_supports),)
     supports = tuple((end_supports(b), end_supports(v)) for b, v in supports)
-    conv = inst.convention
-    if inst.form != "article" and conv == DEFAULT_CONVENTION:
-        conv = "euler"
-    conv_used = conv
+    conv = conv_used = inst.convention_used
     for b_, v_ in supports:       # a choice the convention has no factor for: say so first
         end_fixity_factor(b_, "buckling", conv)
         end_fixity_factor(v_, "critical_speed", conv)
@@ -335,7 +332,7 @@ def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=Non
 
     Pb = np.empty(n)
     Nc = np.empty(n)
-    conv = inst.convention
+    conv = inst.convention_used
     for case_ in SUPPORT_CASES:
         mb = b_sup == case_
         if mb.any():
@@ -343,17 +340,15 @@ def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=Non
                 Pb[mb] = buckling_load_article(d[mb], Lb[mb], case_, convention=conv,
                                                safety_factor=inst.buckling_safety)
             else:
-                c = "euler" if conv == DEFAULT_CONVENTION else conv
                 Pb[mb] = buckling_load_euler(d[mb], Lb[mb], case_, modulus=E_s[si[mb]],
-                                             convention=c, safety_factor=inst.buckling_safety)
+                                             convention=conv, safety_factor=inst.buckling_safety)
         mv = v_sup == case_
         if mv.any():
             if inst.form == "article":
                 Nc[mv] = critical_speed_article(d[mv], Ls[mv], case_, convention=conv)
             else:
-                c = "euler" if conv == DEFAULT_CONVENTION else conv
                 Nc[mv] = critical_speed_beam(d[mv], Ls[mv], case_, modulus=E_s[si[mv]],
-                                             density=rho_s[si[mv]], convention=c)
+                                             density=rho_s[si[mv]], convention=conv)
     values["buckling_load"], values["critical_speed"] = Pb, Nc
     w_max = _screw_speed(vmax, lead)
     values["max_screw_speed"] = w_max

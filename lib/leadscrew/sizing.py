@@ -26,12 +26,13 @@ from .life import EQUIVALENT_LOAD_METHODS, _revolutions_in, equivalent_load, lif
 from .motion import Axis, MoveProfile, phases
 from .resolution import linear_resolution, windup_lost_motion
 from .speed import SPEED_MARGIN, _allowable, _loaded_whirl, _screw_speed, \
-    critical_speed_article, critical_speed_beam, dn_speed_limit
+    critical_speed_article, critical_speed_beam, dn_speed_limit, DN_LIMIT
 from .stiffness import series_stiffness, shaft_stiffness
-from .supports import DEFAULT_CONVENTION, end_fixity_factor, end_supports
-from .threads import ACME_HALF_ANGLE, TRAPEZOIDAL_HALF_ANGLE, _back_from_forward, \
+from .supports import DEFAULT_CONVENTION, convention_used, end_fixity_factor, end_supports
+from .threads import ACME_HALF_ANGLE, BALL_FRICTION, TRAPEZOIDAL_HALF_ANGLE, _back_from_forward, \
     _thread_backward, ball_screw_efficiency, holding_torque, self_locking, thread_efficiency
-from .thrust import ARTICLE_BUCKLING_CONSTANT, MIN_STATIC_SAFETY, buckling_load_article, \
+from .thrust import ALLOWABLE_ROOT_STRESS, ARTICLE_BUCKLING_CONSTANT, MIN_STATIC_SAFETY, \
+    buckling_load_article, \
     buckling_load_euler, column_load, euler_constant, root_section_load, static_safety_factor
 from .units import SI, g as GRAVITY, unit_system
 
@@ -102,7 +103,7 @@ class Screw:
     efficiency: float = None
     back_efficiency: float = None
     friction: float = None
-    dn_limit: float = 70_000
+    dn_limit: float = DN_LIMIT
     accuracy_grade: str = None
     accuracy_standard: str = None
     backlash: float = 0.0
@@ -154,7 +155,8 @@ class Screw:
             return self.efficiency
         if self.kind == "ball":
             return ball_screw_efficiency(self.lead, self.ball_center_diameter,
-                                         0.005 if self.friction is None else self.friction)[0]
+                                         BALL_FRICTION if self.friction is None
+                                         else self.friction)[0]
         return thread_efficiency(self.lead, self.mean_diameter, self.friction,
                                  self.thread_half_angle)
 
@@ -163,7 +165,7 @@ class Screw:
         if self.back_efficiency is not None:
             return self.back_efficiency
         if self.kind == "ball":
-            mu = 0.005 if self.friction is None else self.friction
+            mu = BALL_FRICTION if self.friction is None else self.friction
             return ball_screw_efficiency(self.lead, self.ball_center_diameter, mu)[1]
         if self.friction is None:
             return _back_from_forward(self.forward_efficiency)
@@ -193,6 +195,12 @@ class Installation:
     bearing_torque: float = 0.0
     axial_load_on_whirl: bool = False
 
+    @property
+    def convention_used(self):
+        """The end-fixity factor set this installation's form uses
+        (:func:`leadscrew.supports.convention_used`)."""
+        return convention_used(self.form, self.convention)
+
     def __post_init__(self):
         if not isinstance(self.axial_load_on_whirl, (bool, np.bool_)):
             raise InputError("axial_load_on_whirl", self.axial_load_on_whirl,
@@ -216,7 +224,7 @@ class Requirements:
     reliability: float = 0.90
     static_safety: float = MIN_STATIC_SAFETY["smooth"]
     equivalent_load_method: str = "per-direction"
-    allowable_stress: float = 147e6
+    allowable_stress: float = ALLOWABLE_ROOT_STRESS
     accuracy: float = None
     delta_t: float = 0.0
     repeatability: float = 0.0
@@ -340,7 +348,7 @@ def _span_loads(screw, inst, req):
                                     convention=inst.convention)
     else:
         mat = material(screw.material)
-        conv = "euler" if inst.convention == DEFAULT_CONVENTION else inst.convention
+        conv = inst.convention_used
         Pb = buckling_load_euler(screw.root_diameter, inst.buckling_length,
                                  inst.buckling_supports, modulus=mat["modulus"],
                                  convention=conv, safety_factor=inst.buckling_safety)
@@ -349,19 +357,11 @@ def _span_loads(screw, inst, req):
     return Pb, Nc
 
 
-def span_convention(inst):
-    """The factor set the installation's form uses: Euler's exact theory for 'article' in the
-    Euler form, else the installation's convention."""
-    if inst.form != "article" and inst.convention == DEFAULT_CONVENTION:
-        return "euler"
-    return inst.convention
-
-
 def speed_span_buckling(screw, inst):
     """Theoretical buckling load P_cr of the speed span with the speed supports (no safety
     factor), in the installation's form and convention: ``(P_cr, None)``, or ``(None, why)``
     when the convention has no buckling factor for those supports."""
-    conv = span_convention(inst)
+    conv = inst.convention_used
     try:
         factor = end_fixity_factor(inst.speed_supports, "buckling", conv)
     except InputError:

@@ -30,6 +30,8 @@ DN_LIMITS = {
     "thk-standard": 70_000, "external-return": 76_200, "external-deflector": 133_300,
     "internal": 140_000,
 }
+#: the DN limit of a ball nut when none is given: a rolled screw's
+DN_LIMIT = DN_LIMITS["rolled"]
 
 
 @formula
@@ -246,7 +248,7 @@ def _dn(dn_limit, ball_center_diameter):
     return dn_limit / (ball_center_diameter / 0.001) * (2 * pi / 60)
 
 
-def dn_speed_limit(ball_center_diameter, dn_limit=70_000):
+def dn_speed_limit(ball_center_diameter, dn_limit=DN_LIMIT):
     r"""Speed limit of a ball nut from its DN value, n = DN / D [rad/s].
 
     .. math::

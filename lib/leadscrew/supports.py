@@ -28,9 +28,10 @@ import re
 
 from .data import table
 from .errors import InputError, UnknownNameError
+from .formula import both, formula, where
 
 __all__ = ["SUPPORT_CASES", "DEFAULT_CONVENTION", "end_supports", "conventions",
-           "end_fixity_factor", "convention_table"]
+           "end_fixity_factor", "convention_table", "convention_used"]
 
 SUPPORT_CASES = ("fixed-free", "supported-supported", "fixed-supported", "fixed-fixed")
 DEFAULT_CONVENTION = "article"
@@ -113,3 +114,19 @@ def convention_table(kind):
     column = _kind_column(kind)
     return {c: {s: float(r[column]) for s, r in rows.items() if r[column]}
             for c, rows in _registry().items() if any(r[column] for r in rows.values())}
+
+
+@formula
+def convention_used(form, convention):
+    """The factor set a sizing uses: the installation's ``convention``, except that the
+    article's rounded factors give way to exact theory ('euler') in the Euler form.
+
+    The one statement of this rule: the report, the screen and the workbook (its
+    ``convention_used`` cell, written from this kernel) all take it from here.
+
+    >>> convention_used("article", "article"), convention_used("euler", "article")
+    ('article', 'euler')
+    >>> convention_used("euler", "thk")
+    'thk'
+    """
+    return where(both(form == "euler", convention == DEFAULT_CONVENTION), "euler", convention)

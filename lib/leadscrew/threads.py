@@ -244,7 +244,11 @@ def self_locking(lead, mean_diameter, friction, half_angle=ACME_HALF_ANGLE):
     return bool(_locks(l, dm, f, math.cos(half_angle)))
 
 
-def ball_screw_efficiency(lead, ball_center_diameter, friction=0.005):
+#: rolling friction coefficient of a ball screw when none is given (THK: 0.003-0.01)
+BALL_FRICTION = 0.005
+
+
+def ball_screw_efficiency(lead, ball_center_diameter, friction=BALL_FRICTION):
     r"""Forward and backward efficiency of a ball screw from its lead angle.
 
     .. math::

@@ -197,7 +197,11 @@ def _root_load(allowable_stress, root_diameter):
     return allowable_stress * pi * root_diameter**2 / 4
 
 
-def root_section_load(root_diameter, allowable_stress=147e6):
+#: allowable axial stress of the root section when none is given (THK: 147 MPa)
+ALLOWABLE_ROOT_STRESS = 147e6
+
+
+def root_section_load(root_diameter, allowable_stress=ALLOWABLE_ROOT_STRESS):
     r"""Permissible tensile or compressive load of the root section.
 
     .. math::
