@@ -1,6 +1,6 @@
 """The command line: size an axis, screen the catalogues, export a workbook.
 
-    python -m leadscrew report CASE [--axis X] [--units inch|metric] [--format text|json]
+    python -m leadscrew report CASE [--axis X] [--units inch|metric] [--format text|json|html]
     python -m leadscrew select CASE [--axis X] [--top N] [--units inch|metric]
     python -m leadscrew export CASE -o FILE.xlsx [--force] [--no-candidates]
     python -m leadscrew import FILE.xlsx -o CASE.toml [--force]
@@ -29,7 +29,8 @@ def build_parser():
     r.add_argument("--axis", help="axis of a machine case (default: every axis)")
     r.add_argument("--units", choices=("metric", "inch"), help="display units (default: the "
                    "case's)")
-    r.add_argument("--format", choices=("text", "json"), default="text")
+    r.add_argument("--format", choices=("text", "json", "html"), default="text",
+                   help="html: the printable review report (leadscrew.review) on stdout")
 
     s = sub.add_parser("select", help="rank the catalogue screws for an axis")
     s.add_argument("case", help="case file (.toml)")
@@ -209,6 +210,9 @@ def main(argv=None):
                 names = [n for n in names if n not in missing]
             if args.format == "json":
                 _report_json(case, names, units, out)
+            elif args.format == "html":
+                from .review import sizing_review
+                out.write(sizing_review(case, names, units))
             else:
                 _report_text(case, names, units, out)
             return 0
