@@ -126,6 +126,7 @@ def purchase_list(ws):
     return out
 
 
+@pytest.mark.slow
 def test_thk_workbook_formulas_equal_the_library(tmp_path):
     c = case("thk_transfer")
     path = export_case(c, tmp_path / "thk.xlsx")
@@ -138,6 +139,7 @@ def test_thk_workbook_formulas_equal_the_library(tmp_path):
 
 
 @pytest.mark.parametrize("name", ["article_acme", "vertical_axis", "teaching"])
+@pytest.mark.slow
 def test_other_cases_equal_the_library(tmp_path, name):
     c = case(name)
     path = export_case(c, tmp_path / f"{name}.xlsx")
@@ -145,6 +147,7 @@ def test_other_cases_equal_the_library(tmp_path, name):
     assert compare(wb, reports_of(axes_of(c))) > 20
 
 
+@pytest.mark.slow
 def test_changed_inputs_recalculate_like_the_library(tmp_path):
     """Edit inputs as a reviewer would; the recalculated book equals size_axis on them."""
     path = export_case(case("thk_transfer"), tmp_path / "thk.xlsx")
@@ -173,6 +176,7 @@ def test_changed_inputs_recalculate_like_the_library(tmp_path):
     assert compare(out, reports, new_checks={"preload"}) >= 40
 
 
+@pytest.mark.slow
 def test_changing_the_unit_system_reinterprets_the_inputs(tmp_path):
     """The units cell is live: the same numbers typed in inches give the inch case."""
     c = case("article_acme")
@@ -191,6 +195,7 @@ def test_changing_the_unit_system_reinterprets_the_inputs(tmp_path):
     compare(out, reports_of(axes))
 
 
+@pytest.mark.slow
 def test_machine_workbook_names_and_formulas(tmp_path):
     c = case("machine_xyz")
     path = export_case(c, tmp_path / "xyz.xlsx")
@@ -314,6 +319,7 @@ def test_candidates_and_purchasing(tmp_path):
     assert p.max_column == 3 and p.page_setup.orientation == "portrait"
 
 
+@pytest.mark.slow
 def test_read_case_of_an_edited_workbook_reloads_as_the_recalculated_book(tmp_path):
     """Edit inputs, read_case, dump_case, load_case: the reloaded case's size_axis reports equal
     the edited workbook as LibreOffice recalculates it."""
@@ -379,6 +385,7 @@ def _held_axes():
     return {"A": a, "B": b}
 
 
+@pytest.mark.slow
 def test_holding_locking_backlash_and_stiffness_are_live(tmp_path):
     axes = _held_axes()
     reports = reports_of(axes)
@@ -413,6 +420,7 @@ def test_holding_locking_backlash_and_stiffness_are_live(tmp_path):
     assert cell_of(out, "A_margin_backlash").value < 0
 
 
+@pytest.mark.slow
 def test_accuracy_budget_is_live_for_every_class_and_band(tmp_path):
     """The lead deviation is looked up on the Tables sheet by standard, grade and travel band:
     edit the class and the stroke (a band's upper edge, the next band, a transport class, an
@@ -452,6 +460,7 @@ def test_accuracy_budget_is_live_for_every_class_and_band(tmp_path):
             assert cell_of(wb, "Z_accuracy_class_rows").value == 1
 
 
+@pytest.mark.slow
 def test_read_case_keeps_a_ramp_time_as_a_ramp_time(tmp_path):
     """The Inputs sheet has the ramp time as an input next to the acceleration: the case's
     own one is filled in, read_case gives it back, and editing it recalculates the book."""
@@ -488,6 +497,7 @@ def test_read_case_keeps_a_ramp_time_as_a_ramp_time(tmp_path):
         read_case(edited)
 
 
+@pytest.mark.slow
 def test_critical_speed_under_axial_load_is_live(tmp_path):
     """The reader's letter in the book: P_cr of the speed span, N_c under the peak force and
     the critical-speed limit follow the yes/no input, the supports and the span like the
@@ -569,6 +579,7 @@ def test_read_case_keeps_cycles_per_hour(tmp_path):
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ["thk_transfer", "article_acme", "vertical_axis", "teaching",
                                   "machine_xyz"])
+@pytest.mark.slow
 def test_gnumeric_and_libreoffice_agree_with_the_library(tmp_path, name):
     """A second opinion on every number: both spreadsheet engines recalculate the exported book
     and each equals the library on every named quantity, margin, governing check and verdict,
@@ -584,6 +595,7 @@ def test_gnumeric_and_libreoffice_agree_with_the_library(tmp_path, name):
             assert governing_rows(wb, prefix(axis_name)) == [rep.governing.name], book
 
 
+@pytest.mark.slow
 def test_a_zero_limit_and_a_zero_margin_agree_everywhere(tmp_path):
     """A required backlash of 0 with a zero-backlash nut passes (margin 0) in the report, the
     notebook's table and the workbook; THK's resolution check sits exactly at its limit."""

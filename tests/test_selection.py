@@ -117,16 +117,20 @@ def test_catalogue_candidates_use_selection_material():
     assert len(limits) == len(screws)
 
 
-def test_many_candidates_fast():
-    import time
+def test_a_screen_of_100000_candidates_agrees_with_the_report_anywhere_in_it():
+    """The vectorised screen at scale (its speed is measured by benchmarks/selection.py):
+    candidates drawn from across the grid have the margins of their own size_axis reports."""
     ax = load_case(CASES / "thk_transfer.toml").axis()
     screws, _ = catalogue_candidates(ax.selection, 1.2)
     spans = [(L, L) for L in np.linspace(0.4, 2.0, 400)]
-    t0 = time.perf_counter()
     result = screen(ax, screws, supports=_pairs(ax.installation), spans=spans)
-    elapsed = time.perf_counter() - t0
     assert result.count >= 100_000
-    assert elapsed < 5.0      # well under a second on a workstation; loose for CI
+    for i in np.random.default_rng(7).choice(result.count, 5, replace=False):
+        rep = result.report(int(i))
+        for j, (key, _) in enumerate(CHECKS):
+            m = result.margins[i, j]
+            if not np.isnan(m):
+                assert m == pytest.approx(rep.check(key).margin, rel=1e-9, abs=1e-12), key
 
 
 def test_the_cases_own_screw_is_screened_with_its_overrides():

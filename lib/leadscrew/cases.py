@@ -61,7 +61,7 @@ from .drive import Motor
 from .errors import InputError, Shown
 from .life import EQUIVALENT_LOAD_METHODS
 from .motion import ORIENTATIONS, PHASE_NAMES, Axis, MoveProfile
-from .sizing import FORMS, SCREW_KINDS, Installation, Requirements, Screw, size_axis
+from .sizing import FORMS, SCREW_KINDS, Design, Installation, Requirements, Screw, size_axis
 from .supports import SUPPORT_CASES, conventions, end_supports
 from .speed import DN_LIMIT
 from .thrust import nut_materials
@@ -352,14 +352,19 @@ class AxisCase:
     screw: Screw = None
     selection: Selection = field(default_factory=Selection)
 
+    @property
+    def design(self):
+        """The :class:`~leadscrew.sizing.Design` of this axis (its screw may be None)."""
+        return Design(self.axis, self.profile, self.screw, self.installation, self.motor,
+                      self.requirements)
+
     def report(self, title=None):
         """The :class:`~leadscrew.sizing.SizingReport` of this axis with its [screw]."""
         if self.screw is None:
             raise CaseError(None, f"{self.name}.screw", None,
                             "must be given to size the axis; run `python -m leadscrew select` "
                             "to choose one from the catalogues")
-        return size_axis(self.axis, self.profile, self.screw, self.installation, self.motor,
-                         self.requirements, name=title or self.name)
+        return self.design.size(title or self.name)
 
 
 @dataclass(frozen=True)

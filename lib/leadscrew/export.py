@@ -51,7 +51,7 @@ from .motion import (ORIENTATIONS, PHASE_NAMES, Axis, MoveProfile, _cycle_time, 
                      _peak_speed, _phase_force, _ramp_acceleration, _ramp_distance, _run_distance, _phase_max_speed, _ramp_time,
                      _run_time, _signed, _time_rms)
 from .resolution import _resolution, _windup_motion
-from .sizing import (FORMS, SCREW_KINDS, Installation, Requirements, Screw, _axis_weight,
+from .sizing import (FORMS, SCREW_KINDS, Design, Installation, Requirements, Screw, _axis_weight,
                      _nut_distance, _phase_screw_speed,
                      _ratio, _required_static_rating, _thread_mean_diameter, size_axis)
 from .speed import (ARTICLE_SPEED_CONSTANT, _allowable, _beam_constant, _dn, _permissible,
@@ -666,7 +666,7 @@ class _Axis:
         self.phases_ws = ws
         ws._next = r0 + 10
         self.q(ws, "cycle_time", _cycle_time.excel(times=L["time"][1]), "time",
-               rep["cycle_time"][2])
+               rep["cycle_time"].text)
         ph = lambda key: L[key][1]   # noqa: E731
         self.finish(ws)
         ws.print_area = f"A1:{get_column_letter(len(cols))}{ws._next - 1}"
@@ -680,12 +680,12 @@ class _Axis:
         ws = self.qsheet("Thrust", "Peak and continuous thrust, column buckling, root section, "
                          "static safety")
         self.q(ws, "peak_force", "=" + peak_abs(ph("force")).text, "force",
-               rep["peak_force"][2])
+               rep["peak_force"].text)
         self.q(ws, "rms_force", _time_rms.excel(values=ph("force"), times=ph("time")),
-               "force", rep["rms_force"][2])
+               "force", rep["rms_force"].text)
         self.q(ws, "peak_to_rms", _ratio.excel(numerator=E("peak_force"),
                                                denominator=E("rms_force")), "ratio",
-               rep["peak_to_rms"][2])
+               rep["peak_to_rms"].text)
         self.sub(ws, "Material")
         for prop, kind in (("modulus", "modulus"), ("shear_modulus", "modulus"),
                            ("density", "density"), ("expansion", "thermal_expansion")):
@@ -709,17 +709,17 @@ class _Axis:
         self.q(ws, "buckling_load", permissible_column_load.excel(
             constant=E("buckling_constant"), factor=E("fixity_buckling"),
             root_diameter=I("screw.root_diameter"), length=I("installation.buckling_length"),
-            safety_factor=I("installation.buckling_safety")), "force", rep["buckling_load"][2])
+            safety_factor=I("installation.buckling_safety")), "force", rep["buckling_load"].text)
         self.q(ws, "root_section_load", _root_load.excel(
             allowable_stress=I("requirements.allowable_stress"),
-            root_diameter=I("screw.root_diameter")), "force", rep["root_section_load"][2])
+            root_diameter=I("screw.root_diameter")), "force", rep["root_section_load"].text)
         if self.ball:
             self.q(ws, "static_safety", _static_safety.excel(
                 static_rating=I("screw.static_rating"), peak_force=E("peak_force")), "ratio",
-                rep["static_safety"][2])
+                rep["static_safety"].text)
             self.q(ws, "required_static_rating", _required_static_rating.excel(
                 peak_force=E("peak_force"), static_safety=I("requirements.static_safety")),
-                "force", rep["required_static_rating"][2])
+                "force", rep["required_static_rating"].text)
         self.sub(ws, "Efficiency")
         self.q(ws, "mean_diameter", _thread_mean_diameter.excel(
             nominal_diameter=I("screw.nominal_diameter"),
@@ -737,17 +737,17 @@ class _Axis:
         self.q(ws, "efficiency", "=" + where(
             Expr(f'{i("screw.efficiency")}<>""'), I("screw.efficiency"),
             where(Expr(f'{i("screw.kind")}="ball"'), ball, thread)).text, "ratio",
-            rep["efficiency"][2])
+            rep["efficiency"].text)
         self.q(ws, "preload_torque", "=" + where(
             Expr(f"{i('screw.preload')}>0"),
             _drag.expr(preload=I("screw.preload"), lead=I("screw.lead"),
-                           kp=PRELOAD_TORQUE_COEFFICIENT), 0).text, "torque", rep["preload_torque"][2])
+                           kp=PRELOAD_TORQUE_COEFFICIENT), 0).text, "torque", rep["preload_torque"].text)
         self.sub(ws, "Holding, backlash, stiffness")
         moving = ph("direction") ** 2          # 1 on a moving phase, 0 on a dwell
         self.q(ws, "flank_sign", _flank_sign.excel(forces=ph("force"), moving=moving), "ratio",
                "+1 / -1: every moving-phase force keeps one flank; 0: the load reverses")
         self.q(ws, "flank_held", "=CHOOSE(" + (E("flank_sign") + 2).text + "," + ",".join(
-            f'"{f}"' for f in FLANKS) + ")", "text", rep["flank_held"][2])
+            f'"{f}"' for f in FLANKS) + ")", "text", rep["flank_held"].text)
         self.q(ws, "backlash_effective", _effective_backlash.excel(
             flank_sign=E("flank_sign"), backlash=I("screw.backlash")), "small_length",
             "backlash the axis sees (0 when the load keeps one flank)")
@@ -757,7 +757,7 @@ class _Axis:
                 Expr(f'{i("screw.kind")}="ball"'), Expr('"no"'),
                 where(_locks.expr(lead=I("screw.lead"), mean_diameter=E("mean_diameter"),
                                       friction=friction0, half_angle_cos=half_cos),
-                      Expr('"yes"'), Expr('"no"'))).text, "text", rep["self_locking"][2])
+                      Expr('"yes"'), Expr('"no"'))).text, "text", rep["self_locking"].text)
         if "holding_torque" in rep:
             ball_back = _ball_backward.expr(
                 lead=I("screw.lead"), ball_center_diameter=I("screw.ball_center_diameter"),
@@ -778,7 +778,7 @@ class _Axis:
             self.q(ws, "holding_torque", _holding.excel(
                 weight=E("axis_weight"), lead=I("screw.lead"),
                 back_efficiency=E("back_efficiency"), safety_factor=1), "torque",
-                rep["holding_torque"][2])
+                rep["holding_torque"].text)
         if "axial_stiffness" in rep:
             self.q(ws, "shaft_stiffness", _shaft.excel(
                 modulus=E("material_modulus"), root_diameter=I("screw.root_diameter"),
@@ -791,7 +791,7 @@ class _Axis:
             self.q(ws, "axial_stiffness", "=" + where(
                 Expr(f'{i("installation.bearing_stiffness")}=""'), with_nut,
                 _in_series.expr(k1=with_nut, k2=I("installation.bearing_stiffness"))).text,
-                "stiffness", rep["axial_stiffness"][2])
+                "stiffness", rep["axial_stiffness"].text)
         self.finish(ws)
 
         # Speed
@@ -799,7 +799,7 @@ class _Axis:
                          "ball-nut DN limit")
         self.q(ws, "max_screw_speed", _screw_speed.excel(linear_speed=E("move_peak_speed"),
                                                          lead=I("screw.lead")), "speed",
-               rep["max_screw_speed"][2])
+               rep["max_screw_speed"].text)
         self.q(ws, "speed_constant", "=" + where(
             form_article, ARTICLE_SPEED_CONSTANT,
             _beam_constant.expr(modulus=E("material_modulus"),
@@ -808,10 +808,10 @@ class _Axis:
         self.q(ws, "critical_speed", _whirl.excel(
             constant=E("speed_constant"), factor=E("fixity_critical_speed"),
             root_diameter=I("screw.root_diameter"), length=I("installation.speed_span")),
-            "speed", rep["critical_speed"][2])
+            "speed", rep["critical_speed"].text)
         self.q(ws, "allowable_speed", _allowable.excel(
             critical=E("critical_speed"), margin=I("installation.speed_margin")), "speed",
-            rep["allowable_speed"][2])
+            rep["allowable_speed"].text)
         # the reader's letter: the critical speed under the peak force (taken as compressive)
         self.q(ws, "fixity_buckling_speed_span", f"=INDEX(tab_fixity_buckling,MATCH("
                f"{i('installation.speed_supports')},tab_fixity_buckling_supports,0),MATCH("
@@ -848,7 +848,7 @@ class _Axis:
         if self.ball:
             self.q(ws, "dn_speed", _dn.excel(dn_limit=I("screw.dn_limit"),
                                              ball_center_diameter=I("screw.ball_center_diameter")),
-                   "speed", rep["dn_speed"][2])
+                   "speed", rep["dn_speed"].text)
         self.finish(ws)
 
         # Life
@@ -867,15 +867,15 @@ class _Axis:
             self.q(ws, "life_revolutions", _life.excel(
                 dynamic_rating=I("screw.dynamic_rating"),
                 load_factor=I("requirements.load_factor"), equivalent_load=E("equivalent_load"),
-                a1=E("reliability_factor")), "revolutions", rep["life_revolutions"][2])
+                a1=E("reliability_factor")), "revolutions", rep["life_revolutions"].text)
             self.q(ws, "mean_screw_speed", _time_mean.excel(values=ph("w"), times=ph("time")),
-                   "speed", rep["mean_screw_speed"][2])
+                   "speed", rep["mean_screw_speed"].text)
             self.q(ws, "life_hours", _life_hours.excel(
                 revolutions=E("life_revolutions"), mean_screw_speed=E("mean_screw_speed")),
-                "hours", rep["life_hours"][2])
+                "hours", rep["life_hours"].text)
             self.q(ws, "life_distance", _life_distance.excel(
                 revolutions=E("life_revolutions"), lead=I("screw.lead")), "distance",
-                rep["life_distance"][2])
+                rep["life_distance"].text)
             if "required_dynamic_rating" in rep:
                 self.q(ws, "required_dynamic_rating", _required_rating.excel(
                     equivalent_load=E("equivalent_load"),
@@ -883,7 +883,7 @@ class _Axis:
                         hours=I("requirements.life_hours"),
                         mean_screw_speed=E("mean_screw_speed")),
                     load_factor=I("requirements.load_factor"), a1=E("reliability_factor")),
-                    "force", rep["required_dynamic_rating"][2])
+                    "force", rep["required_dynamic_rating"].text)
             self.finish(ws)
 
         # Drive
@@ -895,11 +895,11 @@ class _Axis:
                 _screw_inertia.expr(density=E("material_density"),
                                         diameter=I("screw.nominal_diameter"),
                                         length=I("screw.length"))).text,
-                "inertia", rep["screw_inertia"][2])
+                "inertia", rep["screw_inertia"].text)
             self.q(ws, "load_inertia", _inertia_at_motor.excel(
                 coupling_inertia=I("motor.coupling_inertia"), screw_inertia=E("screw_inertia"),
                 mass=I("axis.mass"), lead=I("screw.lead"), gear_ratio=I("motor.gear_ratio")),
-                "inertia", rep["load_inertia"][2])
+                "inertia", rep["load_inertia"].text)
             self.q(ws, "total_inertia", _total_inertia.excel(
                 rotor_inertia=I("motor.rotor_inertia"), load_inertia=E("load_inertia")),
                 "inertia", "total inertia at the motor")
@@ -917,25 +917,25 @@ class _Axis:
                     total_inertia=E("total_inertia")))
                 pws.cell(r, 14, _phase_power.excel(torque=c("T"), motor_speed=c("wm")))
             self.q(ws, "peak_torque", "=" + peak_abs(ph("T")).text, "torque",
-                   rep["peak_torque"][2])
+                   rep["peak_torque"].text)
             self.q(ws, "rms_torque", _time_rms.excel(values=ph("T"), times=ph("time")),
-                   "torque", rep["rms_torque"][2])
+                   "torque", rep["rms_torque"].text)
             self.q(ws, "max_motor_speed", "=" + largest(ph("wm")).text, "speed",
-                   rep["max_motor_speed"][2])
-            self.q(ws, "peak_power", "=" + largest(ph("P")).text, "power", rep["peak_power"][2])
+                   rep["max_motor_speed"].text)
+            self.q(ws, "peak_power", "=" + largest(ph("P")).text, "power", rep["peak_power"].text)
             if self.motor.rotor_inertia > 0:
                 self.q(ws, "inertia_ratio", _inertia_ratio.excel(
                     load_inertia=E("load_inertia"), rotor_inertia=I("motor.rotor_inertia")),
-                    "ratio", rep["inertia_ratio"][2])
+                    "ratio", rep["inertia_ratio"].text)
             if "resolution" in rep:
                 self.q(ws, "resolution", _resolution.excel(
                     lead=I("screw.lead"), counts_per_rev=I("motor.counts_per_rev"),
                     microsteps=I("motor.microsteps"), gear_ratio=I("motor.gear_ratio")),
-                    "small_length", rep["resolution"][2])
+                    "small_length", rep["resolution"].text)
             self.q(ws, "windup_lost_motion", _windup_motion.excel(
                 torque=E("peak_torque") * I("motor.gear_ratio"), length=I("screw.length"),
                 diameter=I("screw.root_diameter"), shear_modulus=E("material_shear_modulus"),
-                lead=I("screw.lead")), "small_length", rep["windup_lost_motion"][2])
+                lead=I("screw.lead")), "small_length", rep["windup_lost_motion"].text)
             self.finish(ws)
 
         if "positioning_error" in rep:
@@ -966,10 +966,10 @@ class _Axis:
             "permissible lead deviation ep of the class over the stroke (Tables)")
         self.q(ws, "lead_deviation", _lead_error.excel(
             lead_deviation=E("class_lead_deviation"), position=I("profile.stroke"),
-            travel=I("profile.stroke")), "small_length", rep["lead_deviation"][2])
+            travel=I("profile.stroke")), "small_length", rep["lead_deviation"].text)
         self.q(ws, "thermal_growth", _thermal.excel(
             expansion=E("material_expansion"), delta_t=I("requirements.delta_t"),
-            length=I("profile.stroke")), "small_length", rep["thermal_growth"][2])
+            length=I("profile.stroke")), "small_length", rep["thermal_growth"].text)
         if "axial_stiffness" in self.names:
             elastic = where(
                 Expr(f'AND({i("screw.nut_stiffness")}="",{i("installation.bearing_stiffness")}'
@@ -978,10 +978,10 @@ class _Axis:
         else:
             elastic = Expr(0)
         self.q(ws, "elastic_deflection", "=" + elastic.text, "small_length",
-               rep["elastic_deflection"][2])
+               rep["elastic_deflection"].text)
         self.q(ws, "positioning_error", _worst_case.excel(
             lead=E("lead_deviation"), thermal=E("thermal_growth"),
-            elastic=E("elastic_deflection")), "small_length", rep["positioning_error"][2])
+            elastic=E("elastic_deflection")), "small_length", rep["positioning_error"].text)
         self.finish(ws)
 
     # -- checks
@@ -1398,7 +1398,7 @@ def build_workbook(axes, meta=None, candidates=None):
         axis, profile, screw, inst, motor, req = objs
         if screw is None:
             raise InputError(f"axes[{name!r}].screw", None, "must be a Screw (select one first)")
-        objs = (axis, profile, screw, inst, motor, req or Requirements())
+        objs = Design(axis, profile, screw, inst, motor, req or Requirements())
         prefix = "" if single else _valid_prefix(name)
         if prefix in used:
             raise InputError("axes", name, f"gives the sheet prefix {prefix!r} twice")
@@ -1481,8 +1481,7 @@ def export_axes(path, axes, meta=None, candidates=None, overwrite=False):
 
 def export_case(case, path, overwrite=False, candidates=None):
     """Write the workbook of a :class:`leadscrew.cases.Case` (see :func:`export_axes`)."""
-    axes = {name: (a.axis, a.profile, a.screw, a.installation, a.motor, a.requirements)
-            for name, a in case.axes.items()}
+    axes = {name: a.design for name, a in case.axes.items()}
     date = case.date.isoformat() if isinstance(case.date, (datetime.date,)) else case.date
     selections = {name: json.dumps(_section_dict(a.selection, "selection", case.units),
                                    ensure_ascii=False)
@@ -1580,7 +1579,7 @@ def _read_axes(wb):
         screw = Screw(**groups["screw"])
         motor = Motor(**groups["motor"]) if groups["motor"] else None
         req = Requirements(**groups["requirements"])
-        out.append((title, us.name, selection, (axis, profile, screw, inst, motor, req)))
+        out.append((title, us.name, selection, Design(axis, profile, screw, inst, motor, req)))
     return out
 
 

@@ -50,7 +50,7 @@ from .life import equivalent_load, life_hours, life_revolutions, mean_speed
 from .motion import phases
 from .resolution import linear_resolution
 from . import margins
-from .sizing import Installation, _phase_screw_speed, size_axis
+from .sizing import Installation, _phase_screw_speed
 from .speed import _allowable, _loaded_whirl, _screw_speed, critical_speed_article, \
     critical_speed_beam, dn_speed_limit
 from .stiffness import shaft_stiffness
@@ -178,8 +178,7 @@ class SelectionResult:
         """The full :class:`~leadscrew.sizing.SizingReport` of candidate ``i``."""
         ax = self.axis_case
         s, inst = self.candidate(i)
-        return size_axis(ax.axis, ax.profile, s, inst, ax.motor, ax.requirements,
-                         name=s.designation)
+        return ax.design._replace(screw=s, installation=inst).size(s.designation)
 
     def order(self):
         """Ranking: passing candidates first, smallest screw first (nominal diameter, then

@@ -9,6 +9,7 @@ check. Every number comes from the engine's functions; all values are SI.
 
 import math
 from dataclasses import dataclass, field, fields, replace
+from typing import NamedTuple
 
 import numpy as np
 
@@ -37,7 +38,7 @@ from .thrust import ALLOWABLE_ROOT_STRESS, ARTICLE_BUCKLING_CONSTANT, MIN_STATIC
 from .units import SI, g as GRAVITY, unit_system
 
 __all__ = ["SCREW_KINDS", "FORMS", "Screw", "Installation", "Requirements", "Check",
-           "SizingReport", "size_axis"]
+           "Quantity", "Design", "SizingReport", "size_axis"]
 
 SCREW_KINDS = ("ball", "acme", "trapezoidal")
 #: 'article': the article's constants 14.03e6 psi and 4.76e6 rpm·in; 'euler': Euler's column
@@ -270,13 +271,40 @@ class Check:
         return passes(self.margin)
 
 
+class Quantity(NamedTuple):
+    """One computed quantity of a sizing: its value (SI units, or a text such as 'yes'), its
+    unit kind (:mod:`leadscrew.units`) and what it is. Its key is the JSON key and the
+    workbook's defined name."""
+
+    value: object
+    kind: str
+    text: str
+
+
+class Design(NamedTuple):
+    """The six things a sizing takes, by name: ``size_axis(*design)`` or ``design.size()``.
+    The motor is optional (no drive checks without one), the requirements default to
+    :class:`Requirements`'s."""
+
+    axis: Axis
+    profile: MoveProfile
+    screw: Screw
+    installation: Installation
+    motor: Motor = None
+    requirements: "Requirements" = None
+
+    def size(self, name="axis"):
+        """The :class:`SizingReport` of this design."""
+        return size_axis(*self, name=name)
+
+
 @dataclass(frozen=True)
 class SizingReport:
     """Every check and every computed quantity of one axis and screw."""
 
     name: str
     checks: tuple
-    quantities: dict = field(default_factory=dict)   # key -> (value SI, kind, description)
+    quantities: dict = field(default_factory=dict)   # key -> Quantity
     phase_table: object = None
     drive: object = None
 
@@ -413,7 +441,7 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
     cks = []
 
     def put(key, value, kind, text):
-        q[key] = (float(value) if not isinstance(value, str) else value, kind, text)
+        q[key] = Quantity(float(value) if not isinstance(value, str) else value, kind, text)
         return value
 
     put("peak_force", peak, "force", "largest axial force of the cycle")
@@ -449,8 +477,8 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
                         "critical speed under the peak force (compressive), "
                         "N_c·√(1 − F/P_cr)")
     else:
-        q["critical_speed"] = (q["critical_speed"][0], "speed", q["critical_speed"][2]
-                               + f"; under axial load not given: {why}")
+        nc = q["critical_speed"]
+        q["critical_speed"] = nc._replace(text=nc.text + f"; under axial load not given: {why}")
     basis = f"{inst.speed_margin:.0%} of N_c, {end_supports(inst.speed_supports)}"
     if inst.axial_load_on_whirl:
         if Nc_loaded is not None:
