@@ -274,3 +274,103 @@ def test_case_switch_in_07_shows_the_file_and_the_command_line_screen(voila, pag
     result = select_axis(case.axis(next(iter(case.axes))))
     best = result.screws[int(result.screw_index[result.order()[0]])].designation
     assert best in state["tables"][0]
+
+
+# --- take it away: downloads, the case upload and the review report (issue 8) ---------------
+
+def _export_row(page):
+    return page.locator(".ls-export").first
+
+
+def _download(page, link):
+    """Click the download link ``link`` (a locator) and return (file name, bytes)."""
+    with page.expect_download(timeout=60_000) as info:
+        link.click()
+    d = info.value
+    return d.suggested_filename, Path(d.path()).read_bytes()
+
+
+def test_07_downloads_the_workbook_the_case_file_and_the_report(voila, page):
+    """In Voilà, 07's export writes the workbook into out/ and the browser downloads it, and
+    the case file and the review report come down as files that open."""
+    import io
+    from openpyxl import load_workbook
+    from leadscrew.cases import loads_case
+    open_notebook(page, voila("07_sizing"))
+    row = _export_row(page)
+    name = f"browser-test-{os.getpid()}"
+    written = ROOT / "out" / f"{name}.xlsx"
+    box = row.locator("input[type=text]").first
+    box.fill(f"../../{name}.xlsx")                          # made safe: lands in out/
+    box.press("Enter")
+    try:
+        row.get_by_role("button", name="Export to Excel (.xlsx)").click()
+        link = row.locator(".ls-link-xlsx a.ls-download")
+        link.wait_for(timeout=60_000)
+        assert f"wrote {name}.xlsx" in row.locator(".ls-export-status").inner_text()
+        filename, data = _download(page, link)
+        assert filename == f"{name}.xlsx"
+        assert data == written.read_bytes()
+        book = load_workbook(io.BytesIO(data))
+        assert {"Inputs", "Checks", "Candidates"} <= set(book.sheetnames)
+    finally:
+        written.unlink(missing_ok=True)
+
+    row.get_by_role("button", name="Case file (.toml)").click()
+    link = row.locator(".ls-link-toml a.ls-download")
+    link.wait_for(timeout=60_000)
+    filename, data = _download(page, link)
+    assert filename == f"{name}.toml"
+    raw = tomllib.loads(data.decode("utf-8"))
+    case = loads_case(data.decode("utf-8"), source=filename)
+    assert raw["name"] == case.name == load_case(ROOT / "data/cases/thk_transfer.toml").name
+    assert case.axis().screw is not None
+
+    row.get_by_role("button", name="Review report (.html)").click()
+    link = row.locator(".ls-link-html a.ls-download")
+    link.wait_for(timeout=60_000)
+    filename, data = _download(page, link)
+    assert filename == f"{name}-review.html"
+    text = data.decode("utf-8")
+    assert text.startswith("<!DOCTYPE html>") and "Sign-off" in text
+    assert "◀ governing" in text and case.name in text
+    assert not (ROOT / "out" / filename).exists()            # offered, not written
+
+
+def choose_file(page, path):
+    """Click 07's upload button and pick ``path`` in the file dialog (the widget's file input
+    is not in the page, so Playwright sets the files on the dialog's input)."""
+    with page.expect_file_chooser(timeout=30_000) as chooser:
+        page.locator(".ls-upload").first.click()
+    chooser.value.set_files(str(path))
+
+
+def test_07_uploads_a_case_file(voila, page, tmp_path):
+    """A case file chosen in the browser's file dialog becomes the chosen case, with its own
+    values in the boxes; a bad one shows the library's message."""
+    open_notebook(page, voila("07_sizing"))
+    text = (ROOT / "data/cases/teaching.toml").read_text().replace(
+        'name = "Teaching axis: 1/2-10 Acme, resin nut"',
+        'name = "Uploaded in the browser"').replace('stroke = "6 in"', 'stroke = "7.5 in"')
+    good = tmp_path / "browser_upload.toml"
+    good.write_text(text)
+    choose_file(page, good)
+    page.wait_for_function(                               # the drop-down shows it chosen
+        "() => { const s = document.querySelector('.widget-dropdown select');"
+        " return s.selectedIndex >= 0 && s.options[s.selectedIndex].textContent"
+        ".replace(/\\u00a0/g, ' ').includes('Uploaded in the browser'); }", timeout=60_000)
+    state = settle(page)
+    assert state["toggle"] == LABEL["inch"]
+    assert control(state, "stroke") == (7.5, "in")
+    assert control(state, "moving mass") == (3.0, "lb")
+    assert "opened browser_upload.toml" in page.locator(".ls-upload-status").inner_text()
+
+    bad = tmp_path / "broken.toml"
+    bad.write_text(text.replace('stroke = "7.5 in"', 'stroke = "seven inches"'))
+    choose_file(page, bad)
+    status = page.locator(".ls-upload-status")
+    status.filter(has_text="broken.toml").wait_for(timeout=60_000)
+    message = status.inner_text()
+    assert "profile.stroke" in message and "Traceback" not in message
+    assert "Traceback" not in page.inner_text("body")
+    assert control(settle(page), "stroke") == (7.5, "in")      # the case shown is unchanged
