@@ -374,3 +374,36 @@ def test_07_uploads_a_case_file(voila, page, tmp_path):
     assert "profile.stroke" in message and "Traceback" not in message
     assert "Traceback" not in page.inner_text("body")
     assert control(settle(page), "stroke") == (7.5, "in")      # the case shown is unchanged
+
+
+def test_the_review_report_prints_without_cut_off_tables(browser, tmp_path):
+    """Chromium prints each report (07 and every lesson) on its paper size with nothing wider
+    than the printed page and a readable size of text, in a few pages."""
+    from leadscrew import views
+    from leadscrew.cases import example_cases
+    reports = {"07_sizing": views.SizingView(case=next(
+        p for p in example_cases() if p.name == "thk_transfer.toml")).review_report("notes")}
+    reports.update({name: cls().review_report() for name, cls in views.VIEWS.items()})
+    page = browser.new_page()
+    try:
+        for name, text in reports.items():
+            path = tmp_path / f"{name}.html"
+            path.write_text(text, encoding="utf-8")
+            page.goto(path.as_uri())
+            page.emulate_media(media="print")
+            letter = "size: letter" in text
+            width_mm = (215.9 if letter else 210.0) - 26          # the @page side margins
+            page.set_viewport_size({"width": int(width_mm / 25.4 * 96), "height": 900})
+            wide = page.evaluate("""() => [...document.querySelectorAll('table, figure, img')]
+                .filter(e => e.getBoundingClientRect().right > window.innerWidth + 1)
+                .map(e => e.className || e.tagName)""")
+            assert wide == [], (name, wide)
+            smallest = page.evaluate("""() => Math.min(...[...document.querySelectorAll(
+                'td, th, p, figcaption')].map(e => parseFloat(getComputedStyle(e).fontSize)))""")
+            assert smallest >= 11, (name, smallest)                  # 8.5 pt
+            pdf = tmp_path / f"{name}.pdf"
+            page.pdf(path=str(pdf), prefer_css_page_size=True, print_background=True)
+            pages = len(re.findall(rb"/Type\s*/Page(?!s)", pdf.read_bytes()))
+            assert 1 <= pages <= 6, (name, pages)
+    finally:
+        page.close()

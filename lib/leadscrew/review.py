@@ -344,11 +344,22 @@ th { background: #34495e; color: #fff; text-align: left; padding: 1.2mm 2mm; fon
      font-weight: bold; }
 td { border-bottom: 1px solid #cfd4d9; padding: 1mm 2mm; vertical-align: top; }
 td.text { text-align: left; }
-td.num, th.num { text-align: right; white-space: nowrap; font-variant-numeric: tabular-nums; }
+td.num, th.num { text-align: right; font-variant-numeric: tabular-nums; }
+td.num { white-space: nowrap; }
 td.unit { white-space: nowrap; }
 td.note { color: #444; font-size: 8.5pt; }
+table.lines { table-layout: fixed; }
+table.lines th:nth-child(1) { width: 43%%; } table.lines th:nth-child(2) { width: 22%%; }
+table.lines th:nth-child(3) { width: 11%%; } table.lines th:nth-child(4) { width: 24%%; }
+table.checks { table-layout: fixed; }
+table.checks th:nth-child(1) { width: 23%%; } table.checks th:nth-child(2) { width: 10%%; }
+table.checks th:nth-child(3) { width: 12%%; } table.checks th:nth-child(4) { width: 7%%; }
+table.checks th:nth-child(5) { width: 13%%; } table.checks th:nth-child(6) { width: 8%%; }
+table.checks th:nth-child(7) { width: 27%%; }
+td.note, td.text { overflow-wrap: anywhere; }
 table.grid { font-size: 9pt; }
-table.grid td { white-space: nowrap; }
+table.grid td:first-child { white-space: nowrap; }
+table.grid th { font-size: 8.5pt; }
 td.pass { background: #c8e6c9; color: #1b5e20; font-weight: bold; text-align: center; }
 td.fail { background: #ffcdd2; color: #b71c1c; font-weight: bold; text-align: center; }
 tr.governing td { background: #fff3b0; font-weight: bold; }
@@ -367,11 +378,13 @@ figcaption { font-size: 9pt; color: #333; margin-top: 1mm; }
 .part + .part { break-before: page; }
 section.newpage { break-before: page; }
 .signoff, .closing { break-inside: avoid; }
+table.signoff { border-collapse: separate; border-spacing: 4mm 0; }
 .signoff td { height: 15mm; vertical-align: bottom; border-bottom: none; padding: 0 3mm 1.5mm 0; }
-.signoff td.role { width: 24mm; font-weight: bold; text-transform: capitalize;
+.signoff td.role { width: 30mm; white-space: nowrap; font-weight: bold; text-transform: capitalize;
                    vertical-align: bottom; }
 .signoff td.line { border-bottom: 1px solid #111; }
 .signoff th { background: none; color: #111; border-bottom: 1.5px solid #111; }
+.signoff th:first-child { border-bottom: none; }
 @media screen { section.newpage { border-top: 2px dashed #adb5bd; padding-top: 4mm;
                                   margin-top: 8mm; } }
 @media print { html { background: none; }
@@ -478,7 +491,7 @@ def _part_html(part, n, many):
                        + (f" style='width:{_e(f.width)}'" if f.width else "") + ">"
                        f"<figcaption>{_e(f.caption)}</figcaption></figure>"
                        for f in part.figures)
-        out.append(f"<section class='figures newpage'><h2>{_e(t('Plots'))}</h2>{figs}"
+        out.append(f"<section class='figures'><h2>{_e(t('Plots'))}</h2>{figs}"
                    "</section>")
     if part.results or part.tables:
         body = ""
@@ -559,7 +572,7 @@ def review_html(case_name, parts, revision="", date="", units="metric", source="
         body.append("<h2>Summary</h2>" + "".join(
             f"<h3>{_e(p.title)}</h3>{_verdict(p)}" for p in parts))
     body += [_part_html(p, n, many) for n, p in enumerate(parts, 1)]
-    body.append("<section class='closing'><h2>Notes</h2>"
+    body.append("<section class='closing newpage'><h2>Notes</h2>"
                 f"<div class='notes'>{_e(notes.strip()) if notes else ''}</div>"
                 + _signoff(signoff) + "</section>")
     return head + "".join(body) + "</body></html>\n"
