@@ -291,14 +291,40 @@ def test_catalogue_screws_are_valid():
 
 
 def test_catalogue_lookup():
-    assert catalogue_screw("WTF2040", 1.0).designation == "THK WTF2040-2"
+    assert catalogue_screw("WTF2040-2", 1.0).designation == "THK WTF2040-2"
+    assert catalogue_screw("thk  wtf2040-2", 1.0).designation == "THK WTF2040-2"
     s = catalogue_screw("1-5 ACME", 1.0, nut_material="resin")
     assert s.nut_material == "resin" and s.friction == 0.15
     # the article's reference: resin 625 lb, bronze 1250 lb on a 1-in screw; scaled by d_m^2
     b = catalogue_screw("1-5 ACME", 1.0)
     assert b.nut_rating / s.nut_rating == pytest.approx(2.0)
-    with pytest.raises(InputError, match=r"matches several catalogue screws"):
-        catalogue_screw("R32-10K5", 1.0)
+    with pytest.raises(InputError, match=r"not in the catalogues; did you mean 'THK WTF2040-2'"):
+        catalogue_screw("WTF2040", 1.0)               # a part of a designation is no match
+    with pytest.raises(InputError, match=r"'0 ACME', is not in the catalogues"):
+        catalogue_screw("0 ACME", 1.0)                # once picked 1/2-10 ACME-2G
+
+
+def test_physically_impossible_screws_and_axes_are_refused():
+    """Wrong passes once: a negative nut rating passed at +102 %, a 5 m stroke on a 1.2 m screw
+    passed (and doubled the life), back_efficiency -0.5 gave a brake torque of 0, 2.5 starts."""
+    from dataclasses import replace
+    ax = load_case(CASES / "teaching.toml").axis()
+    with pytest.raises(InputError, match="nut_rating: got -"):
+        replace(ax.screw, nut_rating=-1000.0)
+    with pytest.raises(InputError, match="back_efficiency: got -0.5"):
+        replace(ax.screw, back_efficiency=-0.5)
+    with pytest.raises(InputError, match="starts: got 2.5, must be a whole number"):
+        replace(ax.screw, starts=2.5)
+    with pytest.raises(InputError, match="length: got 1e"):
+        replace(ax.screw, length=1e300)
+    thk = load_case(CASES / "thk_transfer.toml").axis()
+    long_stroke = replace(thk, profile=replace(thk.profile, stroke=5.0))
+    with pytest.raises(InputError, match=r"profile.stroke: got 5.0 m, must not exceed the "
+                                         r"screw length 1.2 m"):
+        long_stroke.report()
+    from leadscrew.selection import screen
+    result = screen(long_stroke)
+    assert result.passed_count == 0 and set(result.rejected_by()) == {"screw too short"}
 
 
 def test_machine_defaults_expand_to_the_written_out_case():

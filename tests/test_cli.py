@@ -170,3 +170,24 @@ def test_export_writes_the_candidates_select_lists(tmp_path):
     assert run("export", CASES / "thk_transfer.toml", "-o", bare, "--no-candidates"
                ).returncode == 0
     assert "Candidates" not in load_workbook(bare).sheetnames
+
+
+def test_broken_pipe_folder_and_unwritable_targets_give_one_line_not_a_traceback(tmp_path):
+    """`report ... | head -1`, a folder as -o, a folder that cannot be made: one line on
+    stderr, a non-zero exit, no traceback."""
+    import subprocess
+    import sys
+    case = str(CASES / "teaching.toml")
+    p = subprocess.Popen([sys.executable, "-m", "leadscrew", "select", case, "--all"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    p.stdout.readline()
+    p.stdout.close()                                   # the reader goes away
+    err = p.stderr.read().decode()
+    assert p.wait(60) != 0 and "Traceback" not in err
+    folder = tmp_path / "book.xlsx"
+    folder.mkdir()
+    for target, named in ((folder, str(folder)), ("/proc/no/such/book.xlsx", "/proc/no")):
+        r = subprocess.run([sys.executable, "-m", "leadscrew", "export", case, "-o",
+                            str(target), "--force"], capture_output=True, text=True)
+        assert r.returncode != 0 and "Traceback" not in r.stderr, r.stderr
+        assert len(r.stderr.strip().splitlines()) == 1 and named in r.stderr

@@ -57,7 +57,8 @@ def _equals_size_axis(ax):
     spans = [(0.3, 0.35), (inst.buckling_length, inst.speed_span), (2.0, 2.2)]
     result = screen(ax, supports=_pairs(inst), spans=spans)
     rng = np.random.default_rng(1)
-    for i in rng.choice(result.count, 40, replace=False):
+    assert not result.fits[result.buckling_length > 1.0].all()   # 2 m spans on short screws
+    for i in rng.choice(np.flatnonzero(result.fits), 40, replace=False):
         report = result.report(i)
         assert KEYS[result.governing[i]] == report.governing.key
         rated = {c.key: c.margin for c in report.checks if c.limit is not None}
@@ -125,7 +126,7 @@ def test_a_screen_of_100000_candidates_agrees_with_the_report_anywhere_in_it():
     spans = [(L, L) for L in np.linspace(0.4, 2.0, 400)]
     result = screen(ax, screws, supports=_pairs(ax.installation), spans=spans)
     assert result.count >= 100_000
-    for i in np.random.default_rng(7).choice(result.count, 5, replace=False):
+    for i in np.random.default_rng(7).choice(np.flatnonzero(result.fits), 5, replace=False):
         rep = result.report(int(i))
         for j, (key, _) in enumerate(CHECKS):
             m = result.margins[i, j]

@@ -191,12 +191,13 @@ def test_bad_requirements_are_named(kwargs, message):
 
 
 # --- the reader's letter: critical speed under the peak axial force -------------------------
-def _letter_case(**inst_kw):
+def _letter_case(screw_length=None, **inst_kw):
     from leadscrew.cases import load_case
     from leadscrew.data import data_dir
     ax = load_case(data_dir() / "cases" / "thk_transfer.toml").axis()
     inst = replace(ax.installation, **inst_kw) if inst_kw else ax.installation
-    return ax, size_axis(ax.axis, ax.profile, ax.screw, inst, ax.motor, ax.requirements)
+    screw = replace(ax.screw, length=screw_length) if screw_length else ax.screw
+    return ax, size_axis(ax.axis, ax.profile, screw, inst, ax.motor, ax.requirements)
 
 
 def test_loaded_critical_speed_pinned_pinned_is_the_exact_formula():
@@ -252,7 +253,7 @@ def test_loaded_critical_speed_left_out_with_the_reason():
     assert ck.limit == rep.quantities["allowable_speed"][0]
     assert "axial load not applied" in ck.source
     # a force at or above the speed span's buckling load: no loaded speed, the report stands
-    _, rep = _letter_case(speed_span=30.0, axial_load_on_whirl=True)
+    _, rep = _letter_case(screw_length=30.0, speed_span=30.0, axial_load_on_whirl=True)
     assert "critical_speed_loaded" not in rep.quantities
     assert "not below P_cr" in rep.quantities["critical_speed"][2]
     assert rep.check("critical_speed").limit == rep.quantities["allowable_speed"][0]

@@ -12,6 +12,7 @@ stderr and exits with status 2, without a traceback.
 import argparse
 import json
 import math
+import os
 import sys
 
 from .errors import InputError
@@ -231,6 +232,15 @@ def main(argv=None):
     except FileExistsError as e:
         print(f"leadscrew {args.command}: {e} (use --force to overwrite)", file=sys.stderr)
         return 2
+    except BrokenPipeError:
+        # the reader went away (`report ... | head -1`): stop quietly, as other tools do
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 141
+    except OSError as e:      # permission denied, a directory as -o, a full disk ...
+        where = f" {e.filename}" if getattr(e, "filename", None) else ""
+        print(f"leadscrew {args.command}:{where}: {e.strerror or e}", file=sys.stderr)
+        return 1
     return 0
 
 

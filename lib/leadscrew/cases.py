@@ -1015,28 +1015,42 @@ def _norm(text):
     return re.sub(r"[\s_]+", "", text).lower()
 
 
-def catalogue_screw(designation, length, nut_material=None, friction=THREAD_FRICTION):
-    """The catalogue screw called ``designation`` (exact, or a unique part of a designation:
-    'WTF2040' finds 'THK WTF2040-2'; '1-5 ACME' finds '1-5 ACME-2G'), of ``length`` [m].
+_MAKER = re.compile(r"^[A-Z][A-Za-z]+\s+(?=\S*\d)")     # 'THK ', 'HIWIN ' before the code
+_THREAD_CLASS = re.compile(r"-\d[GC]$")                  # Acme class of fit: '-2G', '-3C'
 
-    For a thread, ``nut_material`` picks the nut (default bronze).
+
+def _names(entry):
+    """Every way a designation may be written exactly: as catalogued; a thread without its nut
+    ('(bronze nut)') and without its class of fit ('-2G'); without the maker's name."""
+    names = {entry.designation}
+    if entry.kind != "ball":
+        base = entry.designation.split(" (")[0]
+        names |= {base, _THREAD_CLASS.sub("", base)}
+    names |= {_MAKER.sub("", n) for n in names}
+    return {_norm(n) for n in names}
+
+
+def catalogue_screw(designation, length, nut_material=None, friction=THREAD_FRICTION):
+    """The catalogue screw called ``designation``, of ``length`` [m].
+
+    The designation must match exactly, up to spaces and case, the maker's name
+    ('WTF2040-2' is 'THK WTF2040-2'), and, for a thread, the class of fit ('1-5 ACME' is
+    '1-5 ACME-2G'); ``nut_material`` picks a thread's nut (default bronze). A designation that
+    matches nothing is an error that names the nearest catalogue designations.
     """
+    if not isinstance(designation, str) or not designation.strip():
+        raise InputError("designation", designation, "must be a catalogue designation")
     entries = catalogue(None, friction)
     wanted = _norm(designation)
     nut = nut_material or "bronze"
-
-    def base(e):
-        return _norm(e.designation.split(" (")[0]) if e.kind != "ball" else _norm(e.designation)
-
-    exact = [e for e in entries if _norm(e.designation) == wanted or base(e) == wanted]
-    found = exact or [e for e in entries if wanted in _norm(e.designation)]
+    found = [e for e in entries if wanted in _names(e)]
     if any(e.kind != "ball" for e in found):
         found = [e for e in found if e.kind == "ball" or e.spec["nut_material"] == nut]
     if len(found) == 1:
         return found[0].screw(length)
     names = [e.designation for e in entries]
     if not found:
-        close = difflib.get_close_matches(designation, names, n=3, cutoff=0.4)
+        close = difflib.get_close_matches(designation, names, n=3, cutoff=0.3)
         hint = ("did you mean " + " or ".join(repr(c) for c in close) + "? ") if close else ""
         raise InputError("designation", designation, f"is not in the catalogues; {hint}see "
                          "leadscrew.cases.catalogue() for the list")

@@ -1340,8 +1340,11 @@ def _check_target(path, overwrite):
     folder = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(folder):
         raise InputError("path", str(path), f"must be in an existing folder ({folder} is not)")
+    if os.path.isdir(path):
+        raise InputError("path", str(path), "is a folder; name an .xlsx file in it")
     if os.path.exists(path) and not overwrite:
-        raise InputError("path", str(path), "already exists; pass overwrite=True to replace it")
+        raise InputError("path", str(path), "already exists; pass overwrite=True (--force on "
+                         "the command line) to replace it")
     return path
 
 

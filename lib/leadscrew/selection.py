@@ -50,7 +50,7 @@ from .life import equivalent_load, life_hours, life_revolutions, mean_speed
 from .motion import phases
 from .resolution import linear_resolution
 from . import margins
-from .sizing import Installation, _phase_screw_speed
+from .sizing import Installation, _phase_screw_speed, check_fits
 from .speed import _allowable, _loaded_whirl, _screw_speed, critical_speed_article, \
     critical_speed_beam, dn_speed_limit
 from .stiffness import shaft_stiffness
@@ -129,6 +129,9 @@ class SelectionResult:
     length_ok: np.ndarray = None
     installation: Installation = None
     axis_case: object = None
+    #: the stroke and both spans fit on the candidate's screw (else it fails, and its report
+    #: is refused: sizing.check_fits)
+    fits: np.ndarray = None
 
     @property
     def count(self):
@@ -149,6 +152,8 @@ class SelectionResult:
         ok = self.governing_margin >= 0
         if self.length_ok is not None:
             ok &= self.length_ok
+        if self.fits is not None:
+            ok &= self.fits
         return ok
 
     @property
@@ -157,11 +162,14 @@ class SelectionResult:
 
     def rejected_by(self):
         """Per candidate: the check that rejects it (its least-margin failing check,
-        'catalogue length' when the screw is longer than the maker lists), or ''."""
+        'catalogue length' when the screw is longer than the maker lists, 'screw too short'
+        when the stroke or a span does not fit on it), or ''."""
         gov = np.array(_KEYS, dtype=object)[self.governing]
         out = np.where(self.governing_margin < 0, gov, "")
         if self.length_ok is not None:
             out = np.where(~self.length_ok & (out == ""), "catalogue length", out)
+        if self.fits is not None:
+            out = np.where(~self.fits, "screw too short", out)
         return out
 
     def candidate(self, i):
@@ -437,12 +445,15 @@ def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=Non
             M[:, col_of["resolution"]] = _margin(res, req.resolution, "max")
 
     length_ok = None
+    lengths = np.array([s.length for s in screws])[si]
     if max_lengths is not None:
         lim = np.asarray(max_lengths, float)[si]
-        lengths = np.array([s.length for s in screws])[si]
         length_ok = np.isnan(lim) | (lengths <= lim + 1e-12)
+    # the axis must fit on the screw (sizing.check_fits, which the report raises)
+    tol = 1 + 1e-12
+    fits = (ax.profile.stroke <= lengths * tol) & (Lb <= lengths * tol) & (Ls <= lengths * tol)
     return SelectionResult(name or ax.name, screws, si, b_sup.astype(str), v_sup.astype(str),
-                           Lb, Ls, M, values, length_ok, inst, ax)
+                           Lb, Ls, M, values, length_ok, inst, ax, fits)
 
 
 def _accuracy(out, screws, si, ax, d, Ls, E_s, alpha_s, peak):

@@ -41,6 +41,8 @@ __all__ = ["SCREW_KINDS", "FORMS", "Screw", "Installation", "Requirements", "Che
            "Quantity", "Design", "SizingReport", "size_axis"]
 
 SCREW_KINDS = ("ball", "acme", "trapezoidal")
+#: no screw is longer (catalogue ball screws end near 10-15 m): a longer one is a typing error
+MAX_SCREW_LENGTH = 30.0
 #: 'article': the article's constants 14.03e6 psi and 4.76e6 rpm·in; 'euler': Euler's column
 #: and the beam formula from the material's modulus and density.
 FORMS = ("article", "euler")
@@ -123,15 +125,24 @@ class Screw:
                              f"must be < nominal_diameter {self.nominal_diameter:g} m", "m")
         checks.positive("lead", self.lead, "m")
         checks.positive("length", self.length, "m")
+        if self.length > MAX_SCREW_LENGTH:
+            raise InputError("length", self.length, f"must be at most {MAX_SCREW_LENGTH:g} m "
+                             "(longer than any screw made)", "m")
         checks.at_least("starts", self.starts, 1)
+        if isinstance(self.starts, bool) or float(self.starts) != int(self.starts):
+            raise InputError("starts", self.starts, "must be a whole number >= 1")
         if self.kind == "ball":
             for name in ("ball_center_diameter", "dynamic_rating", "static_rating"):
                 if getattr(self, name) is None:
                     raise InputError(name, None, "must be given for a ball screw")
                 checks.positive(name, getattr(self, name))
             checks.positive("dn_limit", self.dn_limit, "mm·rpm")
+        if self.nut_rating is not None:
+            checks.positive("nut_rating", self.nut_rating, "N")
         if self.efficiency is not None:
             checks.fraction("efficiency", self.efficiency)
+        if self.back_efficiency is not None:     # 0: the screw does not back-drive
+            checks.fraction("back_efficiency", self.back_efficiency, low_open=False)
         if self.friction is not None:
             checks.non_negative("friction", self.friction)
         if self.efficiency is None and self.kind != "ball" and self.friction is None:
@@ -400,6 +411,20 @@ def speed_span_buckling(screw, inst):
     return column_load(K, factor, screw.root_diameter, inst.speed_span), None
 
 
+def check_fits(length, stroke, buckling_length, speed_span):
+    """Refuse an axis that does not fit on its screw: the stroke, the nut-to-bearing length and
+    the span between bearings each at most the screw ``length`` [m] (scalars or arrays). A
+    longer stroke would otherwise be sized as if the nut could run off the screw."""
+    for name, value in (("profile.stroke", stroke),
+                        ("installation.buckling_length", buckling_length),
+                        ("installation.speed_span", speed_span)):
+        v = np.max(value)
+        if v > np.min(length) * (1 + 1e-12):
+            raise InputError(name, float(v), f"must not exceed the screw length "
+                             f"{float(np.min(length)):.6g} m (the axis must fit on the screw)",
+                             "m")
+
+
 def size_axis(axis, profile, screw, installation, motor=None, requirements=None, name="axis"):
     """Run one axis and one screw through every check of the article and the duty cycle.
 
@@ -431,6 +456,7 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
             raise InputError(label, type(arg).__name__, f"must be a {cls.__name__}")
     req = requirements or Requirements()
     inst = installation
+    check_fits(screw.length, profile.stroke, inst.buckling_length, inst.speed_span)
     l = screw.lead
     table = phases(axis, profile, l)
     F = table.forces
