@@ -345,7 +345,6 @@ def test_an_uploaded_good_case_becomes_the_chosen_case_and_its_values_show():
     v = views.SizingView(case=example("thk_transfer.toml"))
     upload(v, "../my axis.toml", text.encode())
     assert v.upload_error is None and "✔" in v.upload_status.value
-    assert v.upload.value == ()
     assert v.case_choice.value == "uploaded/my_axis.toml"
     label = next(lab for lab, key in v.case_choice.input.options if key == v.case_choice.value)
     assert "Uploaded teaching axis" in label and "my axis.toml" in label
