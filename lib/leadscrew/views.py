@@ -1107,6 +1107,79 @@ class SectionView:
     def lab(self, kind):
         return self.units.label(kind)
 
+    # --- what a notebook saved with its outputs shows where the live widget cannot run
+    #: the line a saved notebook shows in place of the live calculator
+    static_note = ("Live calculator: run the notebook (Run ▸ Run All Cells) or open it in Voilà "
+                   "to use the controls.")
+
+    def _repr_mimebundle_(self, include=None, exclude=None, **kwargs):
+        """Display the view (``view`` as a cell's last line): the live widget, with a readable
+        text/plain and text/html fallback. A notebook opened without running it (JupyterLab on
+        an untrusted notebook, nbviewer, GitHub) shows the fallback: a static snapshot of the
+        starting values (plot and results table) under a line saying how to get the live one."""
+        data = dict(self.widget._repr_mimebundle_())
+        data["text/plain"] = self.static_text()
+        data["text/html"] = self.static_html()
+        return data
+
+    def static_text(self):
+        return (f"{self.title}: {self.static_note}\nSaved results of the starting values "
+                f"({'inch-pound' if self.units.name == 'inch' else 'metric'} units):\n\n"
+                + self.report())
+
+    def static_html(self):
+        note = html.escape(f"{self.title}. {self.static_note} Below: a saved picture of the "
+                           "starting values.")
+        parts = [f"<div style='background:#fff3cd;border:1px solid #d39e00;color:#5c3d00;"
+                 f"padding:4px 8px;font:14px sans-serif;max-width:760px;margin:2px 0 6px'>"
+                 f"⚠ {note}</div>"]
+        images = [getattr(self, "schematic_image", None), self.image]
+        for img in images:
+            if img is not None and img.value and img.layout.display != "none":
+                parts.append(f"<div><img alt='{html.escape(self.title)} (saved picture)' "
+                             f"src='data:image/png;base64,{_snapshot_png(img.value)}'></div>")
+        parts.append(_inline_table_css(self.render_rows(self._rows)))
+        return "<div>" + "".join(parts) + "</div>"
+
+
+def _snapshot_png(png):
+    """A saved picture of a plot: the PNG re-encoded with a 128-colour palette (about a
+    quarter of the size; it is stored in the notebook), base64 text."""
+    img = PILImage.open(io.BytesIO(png)).convert("RGB").quantize(colors=128)
+    buf = io.BytesIO()
+    img.save(buf, format="PNG", optimize=True)
+    return base64.b64encode(buf.getvalue()).decode("ascii")
+
+
+#: the inline styles of :data:`_TABLE_CSS` for HTML that is shown without its style sheet
+_INLINE = {
+    "table": "border-collapse:collapse;font:13px/1.35 sans-serif",
+    "th": "background:#34495e;color:#fff;padding:3px 8px;text-align:left",
+    "td": "border-bottom:1px solid #ddd;padding:2px 8px",
+    "td.num": "text-align:right;font-family:monospace",
+    "td.pass": "background:#c8e6c9;color:#1b5e20;font-weight:bold;text-align:center",
+    "td.fail": "background:#ffcdd2;color:#b71c1c;font-weight:bold;text-align:center",
+    "tr.input": "background:#f3f5f7;color:#333",
+    "tr.section": "background:#e8ecef;font-weight:bold",
+    "tr.governing": "background:#fff3b0;font-weight:bold",
+    "tr.chosen": "background:#e3f2fd",
+    "caption": "caption-side:top;text-align:left;font:bold 13px sans-serif;padding:6px 0 3px",
+}
+
+
+def _inline_table_css(text):
+    """A results table of :func:`render_table` with its classes written as inline styles (a
+    notebook's HTML sanitizer drops ``<style>`` blocks but keeps ``style`` attributes)."""
+    text = re.sub(r"<style>.*?</style>", "", text, flags=re.S)
+
+    def tag(m):
+        name, classes = m.group(1), (m.group(3) or "").split()
+        style = ";".join(filter(None, [_INLINE.get(name, "")]
+                                + [_INLINE.get(f"{name}.{c}", "") for c in classes]))
+        return f"<{name}" + (f" style='{style}'" if style else "") + m.group(4) + ">"
+
+    return re.sub(r"<(table|tr|th|td|caption)(\s+class='([^']*)')?([^>]*)>", tag, text)
+
 
 # ---------------------------------------------------------------------------------------------
 # the end-support schematic
@@ -1130,12 +1203,22 @@ def _supported_symbol(ax, x):
                            lw=0.6))
 
 
-def draw_supports(ax, case, nut=None, length_label="L"):
+#: what the schematic's dimension L measures: the column length (01, buckling) or the span
+#: between the bearings (02, critical speed); written under the screw
+SCHEMATIC_DIMENSIONS = {"nut": "L = nut to bearing", "span": "L = between the bearings"}
+
+
+def draw_supports(ax, case, nut=None, length_label="L", dimension="nut"):
     """Draw a screw span with the symbols of an end-support ``case`` on an axes.
 
-    ``nut`` (0..1) places the nut at that fraction of the span from the left bearing and dims
-    the column length from the load-carrying (left) bearing to it.
+    ``nut`` (0..1) places the nut at that fraction of the span from the left bearing.
+    ``dimension`` says what L measures: 'nut' dims the column length from the load-carrying
+    (left) bearing to the nut (buckling); 'span' dims the whole length between the two bearings
+    (critical speed), wherever the nut is.
     """
+    if dimension not in SCHEMATIC_DIMENSIONS:
+        raise ValueError(f"dimension must be one of {sorted(SCHEMATIC_DIMENSIONS)}, "
+                         f"got {dimension!r}")
     case = supports.end_supports(case)
     left, right = case.split("-")
     ax.clear()
@@ -1153,9 +1236,22 @@ def draw_supports(ax, case, nut=None, length_label="L"):
             _supported_symbol(ax, x)
     nut_patch = Rectangle((0.5 - 0.04, -0.07), 0.08, 0.14, fc="#ffca28", ec="k", lw=0.8)
     ax.add_patch(nut_patch)
+    ax.set_title(SUPPORT_LABELS[case], fontsize=10)
+    meaning = SCHEMATIC_DIMENSIONS[dimension]
+    if dimension == "span" and right == "free":
+        meaning = "L = bearing to free end"
+    ax.text(0.5, -0.29, meaning, ha="center", va="bottom", fontsize=8, color="#333")
+    if dimension == "span":
+        # bearing to bearing (a fixed-free screw: the bearing to its free end)
+        end = 1.04 if right == "free" else 1.0
+        dim, = ax.plot([0, end], [0.17, 0.17], color="k", lw=0.8, marker="|")
+        text = ax.text(end / 2, 0.2, length_label, ha="center", va="bottom", fontsize=9)
+        artists = {"nut": nut_patch, "span": dim, "span_label": text}
+        if nut is not None:
+            nut_patch.set_x(float(min(max(nut, 0.0), 1.0)) - 0.04)
+        return artists
     dim, = ax.plot([0, 0.5], [0.17, 0.17], color="k", lw=0.8, marker="|")
     text = ax.text(0.25, 0.2, length_label, ha="center", va="bottom", fontsize=9)
-    ax.set_title(SUPPORT_LABELS[case], fontsize=10)
     artists = {"nut": nut_patch, "dimension": dim, "label": text}
     if nut is not None:
         place_nut(artists, nut)
@@ -1172,6 +1268,10 @@ def place_nut(artists, fraction):
 class _SchematicMixin:
     """A small end-support schematic beside the controls, redrawn when the case changes."""
 
+    #: what the schematic's L measures (:data:`SCHEMATIC_DIMENSIONS`): the nut-to-bearing
+    #: column length by default; a view of the span between the bearings sets 'span'
+    schematic_dimension = "nut"
+
     def _build_schematic(self, length_label):
         self.schematic = _new_figure(3.4, 1.3, dpi=90)
         self.schematic.subplots_adjust(0, 0, 1, 0.8)
@@ -1183,11 +1283,15 @@ class _SchematicMixin:
 
     def _update_schematic(self, case, fraction):
         if case != self._schem_case:
-            self._schem_artists = draw_supports(self._sax, case, fraction, self._length_label)
+            self._schem_artists = draw_supports(self._sax, case, fraction, self._length_label,
+                                                dimension=self.schematic_dimension)
             self._schem_blitter = Blitter(self.schematic, self._schem_artists.values())
             self._schem_case, self._schem_nut = case, None
         if fraction != self._schem_nut:
-            place_nut(self._schem_artists, fraction)
+            if "dimension" in self._schem_artists:
+                place_nut(self._schem_artists, fraction)
+            else:                       # L is the span: only the nut moves
+                self._schem_artists["nut"].set_x(float(min(max(fraction, 0.0), 1.0)) - 0.04)
             self._schem_nut = fraction
             self.schematic_image.value = self._schem_blitter.render(case)
 
@@ -1393,9 +1497,16 @@ class ThrustView(_SchematicMixin, SectionView):
         ax.grid(True, which="both", alpha=0.3)
         for s in supports.SUPPORT_CASES:
             self.lines[s], = ax.plot([], [], color=CASE_COLOURS[s], label=SUPPORT_LABELS[s])
-        self.lines["thrust"] = ax.axhline(1.0, color="k", ls="--", lw=1, label="peak thrust")
-        self.lines["point"] = point_marker(ax, "operating point")
-        side_legend(ax)
+        self.lines["thrust"] = ax.axhline(1.0, color="k", ls="--", lw=1,
+                                          label="demand: peak thrust")
+        # demand against capacity at your L, as in 02: the circle (demand) must stay below
+        # the thick curve; lines['point'] is the capacity on the chosen curve at your L
+        self.lines["demand"] = point_marker(ax, "operating point:\npeak thrust at your L")
+        self.lines["point"], = ax.plot([], [], "D", ms=5, color="k",
+                                       label="capacity at your L")
+        legend = side_legend(ax)
+        legend.set_title("capacity Pcr/S (thick: yours)", prop={"size": 8})
+        legend.set_alignment("left")
         ax.set_title("Permissible column load Pcr/S against length", fontsize=10)
 
     def draw(self, x, r):
@@ -1415,6 +1526,7 @@ class ThrustView(_SchematicMixin, SectionView):
         self.lines["thrust"].set_ydata([peak, peak])
         self.lines["point"].set_data([u.to_display(x["length"], "length")],
                                      [u.to_display(r["permissible"], "force")])
+        self.lines["demand"].set_data([u.to_display(x["length"], "length")], [peak])
         ax.set_xlim(0, nice_ceil(L[-1]))
         op = u.to_display(r["permissible"], "force")
         low = min(min(float(y.min()) for y in allv), peak, op)
@@ -1433,6 +1545,7 @@ class SpeedView(_SchematicMixin, SectionView):
     Speed)."""
 
     title = "Speed"
+    schematic_dimension = "span"     # L is the critical-speed span, bearing to bearing
 
     def _build_controls(self):
         u = self.units
@@ -1529,8 +1642,14 @@ class SpeedView(_SchematicMixin, SectionView):
                                            label=f"{speed.SPEED_MARGIN:.0%} of Nc")
         self.lines["dn"] = ax.axhline(1.0, color="#d62728", ls="-.", lw=1.2, label="DN limit")
         self.lines["permissible"], = ax.plot([], [], color="#2ca02c", lw=3, alpha=0.7,
-                                             label="permissible speed")
-        self.lines["point"] = point_marker(ax, "operating point")
+                                             label="capacity: permissible speed")
+        self.lines["need"] = ax.axhline(1.0, color="k", ls="--", lw=1,
+                                        label="demand: screw speed needed")
+        # demand against capacity at your L, as in 01: the circle (demand) must stay below
+        # the thick curve
+        self.lines["point"] = point_marker(ax, "operating point:\nspeed needed at your L")
+        self.lines["capacity"], = ax.plot([], [], "D", ms=5, color="k",
+                                          label="capacity at your L")
         side_legend(ax)
         ax.set_title("Permissible screw speed against length between bearings", fontsize=10)
 
@@ -1547,7 +1666,10 @@ class SpeedView(_SchematicMixin, SectionView):
             self.lines["dn"].set_visible(True)
             self.lines["dn"].set_ydata([to(r["dn"])] * 2)
         req = to(r["required"])
-        self.lines["point"].set_data([u.to_display(x["span"], "length")], [req])
+        span = u.to_display(x["span"], "length")
+        self.lines["point"].set_data([span], [req])
+        self.lines["need"].set_ydata([req, req])
+        self.lines["capacity"].set_data([span], [to(r["permissible"])])
         ax.set_xlim(0, nice_ceil(L[-1]))
         ax.set_ylim(*decade_limits(max(min(to(r["permissible_curve"]).min(), req), 1.0),
                                    max(to(r["critical_curve"]).max(), req)))
