@@ -17,6 +17,8 @@ $(STAMP): requirements.txt pyproject.toml
 lab: $(STAMP)
 	$(BIN)/jupyter lab --notebook-dir=. notebooks/00_start.ipynb $(if $(filter 0,$(shell id -u)),--allow-root,)
 
+# Voila reads voila.json from this folder: a closed tab shuts its kernel down, a lost page's
+# kernel is culled after 5 idle minutes (README "Serving a class"; benchmarks/serve.py measures).
 app: $(STAMP)
 	$(BIN)/voila --no-browser --port=8866 --Voila.ip=127.0.0.1 notebooks/
 
