@@ -79,6 +79,7 @@ class Server:
     def __init__(self, extra=(), tmp=None):
         shot = _screenshot()
         self.port = shot.free_port()
+        self._own_tmp = tmp is None
         self.tmp = Path(tmp or tempfile.mkdtemp(prefix="serve-"))
         self.tmp.mkdir(parents=True, exist_ok=True)
         env = dict(os.environ)
@@ -94,8 +95,9 @@ class Server:
         try:
             shot._wait(self.port, self.proc, seconds=120)
         except RuntimeError:
+            log = self.log()
             self.stop()
-            raise RuntimeError("voila did not start:\n" + self.log())
+            raise RuntimeError("voila did not start:\n" + log)
         self.process = psutil.Process(self.proc.pid)
 
     def url(self, nb):
@@ -167,6 +169,8 @@ class Server:
                 self.proc.kill()
                 self.proc.wait(10)
         self._log.close()
+        if self._own_tmp:
+            shutil.rmtree(self.tmp, ignore_errors=True)
 
     def __enter__(self):
         return self
