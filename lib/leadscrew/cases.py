@@ -54,7 +54,7 @@ import tomllib
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 
-from . import units as U
+from . import schema, units as U
 from .backlash import preload_methods
 from .data import data_dir, materials, table
 from .drive import Motor
@@ -235,63 +235,49 @@ def _tidy(text):
 
 # --- the schema -------------------------------------------------------------------------------
 
+#: a choice field (or a [selection] list of them) -> its list in leadscrew.schema
+_CHOICE_LISTS = {f.name: f.choices for f in schema.FIELDS
+                 if f.choices is not None and f.choices != "supports"}
+
+
 def _choices(name):
     """Allowed values of a named choice field."""
-    if name == "orientation":
-        return tuple(ORIENTATIONS)
-    if name == "form":
-        return FORMS
-    if name == "convention":
-        return conventions()
-    if name == "equivalent_load_method":
-        return tuple(EQUIVALENT_LOAD_METHODS)
-    if name == "kind":
-        return SCREW_KINDS
-    if name == "material":
-        return tuple(materials())
-    if name == "preload_method":
-        return tuple(preload_methods())
-    if name == "nut_material":
-        return tuple(nut_materials())
     if name == "units":
         return ("metric", "inch")
-    raise KeyError(name)
+    return schema.choices(_CHOICE_LISTS[name])
 
 
-# section -> {field: kind}; kinds: a key of UNITS, 'number', 'int', 'text', 'supports',
-# 'bool', 'choice', 'external_force', 'list:<kind>'
-SCHEMA = {
-    "axis": {"mass": "mass", "orientation": "choice", "incline": "angle", "friction": "number",
-             "guide_resistance": "force", "external_force": "external_force"},
-    "profile": {"stroke": "length", "speed": "linear_speed", "acceleration": "acceleration",
-                "ramp_time": "time", "dwell": "time", "cycles_per_hour": "number"},
-    "installation": {"buckling_length": "length", "speed_span": "length",
-                     "buckling_supports": "supports", "speed_supports": "supports",
-                     "convention": "choice", "form": "choice", "buckling_safety": "number",
-                     "speed_margin": "number", "bearing_stiffness": "stiffness",
-                     "bearing_torque": "torque", "axial_load_on_whirl": "bool"},
-    "motor": {"rotor_inertia": "inertia", "rated_torque": "torque", "peak_torque": "torque",
-              "max_speed": "angular_speed", "coupling_inertia": "inertia",
-              "gear_ratio": "number", "gear_efficiency": "number", "counts_per_rev": "number",
-              "microsteps": "number", "inertia_ratio_limit": "number"},
-    "requirements": {"life_hours": "hours", "load_factor": "number", "reliability": "number",
-                     "static_safety": "number", "equivalent_load_method": "choice",
-                     "allowable_stress": "stress", "accuracy": "length",
-                     "delta_t": "temperature_difference", "repeatability": "length",
-                     "backlash": "length", "resolution": "length"},
-    "screw": {"kind": "choice", "designation": "text", "nominal_diameter": "length",
-              "root_diameter": "length", "lead": "length", "length": "length", "starts": "int",
-              "ball_center_diameter": "length", "dynamic_rating": "force",
-              "static_rating": "force", "nut_rating": "force", "nut_material": "choice",
-              "efficiency": "number", "back_efficiency": "number", "friction": "number",
-              "dn_limit": "number", "accuracy_grade": "text", "accuracy_standard": "text",
-              "backlash": "length", "preload": "force", "preload_method": "choice",
-              "nut_stiffness": "stiffness", "inertia": "inertia", "material": "choice"},
+#: unit kinds of the schema that the case files parse as another kind of the same dimension
+_PARSED_AS = {"small_length": "length", "speed": "angular_speed"}
+
+
+def _case_kind(f):
+    """How a case file writes the schema field ``f``: a key of UNITS (a number with a unit),
+    'number', 'int', 'text', 'supports', 'bool', 'choice' or 'external_force'."""
+    if f.name == "external_force":
+        return "external_force"
+    if f.choices == "supports":
+        return "supports"
+    if f.choices is not None:
+        return "choice"
+    if f.kind in ("text", "bool"):
+        return f.kind
+    if f.whole:
+        return "int"
+    kind = _PARSED_AS.get(f.kind, f.kind)
+    return kind if kind in UNITS else "number"
+
+
+# section -> {field: kind}: the sizing inputs from the one input schema (leadscrew.schema), and
+# the catalogue screen's [selection]; 'list:<kind>' is a list of such values
+SCHEMA = {group: {f.name: _case_kind(f) for f in schema.fields_of(group)}
+          for group in schema.GROUPS}
+SCHEMA.update({
     "selection": {"kinds": "list:kind", "supports": "list:supports_pair",
                   "nut_materials": "list:nut_material", "friction": "number",
                   "length": "length", "designations": "list:text", "material": "choice",
                   "dn_limit": "number", "top": "int"},
-}
+})
 _CLASSES = {"axis": Axis, "profile": MoveProfile, "installation": Installation, "motor": Motor,
             "requirements": Requirements}
 REQUIRED = {"axis": ("mass",), "profile": ("stroke", "speed"),

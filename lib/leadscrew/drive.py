@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import checks
+from . import checks, schema
 from .data import material
 from .formula import absolute, formula, largest, peak_abs, pi
 from .motion import _time_rms
@@ -141,15 +141,7 @@ class Motor:
     inertia_ratio_limit: float = 10.0
 
     def __post_init__(self):
-        checks.non_negative("rotor_inertia", self.rotor_inertia, "kg·m²")
-        for name in ("rated_torque", "peak_torque", "max_speed", "counts_per_rev"):
-            if getattr(self, name) is not None:
-                checks.positive(name, getattr(self, name))
-        checks.non_negative("coupling_inertia", self.coupling_inertia, "kg·m²")
-        checks.positive("gear_ratio", self.gear_ratio)
-        checks.fraction("gear_efficiency", self.gear_efficiency)
-        checks.at_least("microsteps", self.microsteps, 1.0)
-        checks.positive("inertia_ratio_limit", self.inertia_ratio_limit)
+        schema.validate("motor", self)
 
 
 @dataclass(frozen=True)

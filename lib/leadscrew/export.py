@@ -31,6 +31,8 @@ from openpyxl.utils import get_column_letter, quote_sheetname
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.worksheet.datavalidation import DataValidation
 
+from . import schema
+from .schema import field_of as schema_field
 from .backlash import (FLANKS, PRELOAD_TORQUE_COEFFICIENT, _drag, _effective_backlash,
                        _flank_sign, preload_methods)
 from .cases import _section_dict
@@ -58,6 +60,7 @@ from .speed import (ARTICLE_SPEED_CONSTANT, _allowable, _beam_constant, _dn, _pe
                     _loaded_whirl, _screw_speed, _whirl)
 from .supports import SUPPORT_CASES, convention_table, convention_used, conventions, end_supports
 from .thrust import (ARTICLE_BUCKLING_CONSTANT, _root_load, _static_safety, column_load,
+                     nut_materials,
                      euler_constant, permissible_column_load)
 from .stiffness import _in_series, _shaft
 from .threads import (ACME_HALF_ANGLE, BALL_FRICTION, TRAPEZOIDAL_HALF_ANGLE, _back_from_forward, _ball_backward,
@@ -83,88 +86,24 @@ _SCI = "0.00000E+00"   # SI values
 
 
 # ---------------------------------------------------------------------------------- inputs
-def _num(group, field, kind, text, optional=False):
-    return (group, field, kind, text, "num", optional, None)
-
-
-def _txt(group, field, text, choices=None, optional=False):
-    return (group, field, None, text, "text", optional, choices)
+def _inputs():
+    """The Inputs sheet's rows, from the one input schema (:mod:`leadscrew.schema`): the
+    process force one row per phase; a choice as a drop-down of its list on Tables."""
+    rows = []
+    for f in schema.FIELDS:
+        if f.name == "external_force":
+            rows += [(f.group, f"external {p}", "force", f"process force, {p}", "num", False,
+                      None) for p in PHASE_NAMES]
+        elif f.numeric:
+            rows.append((f.group, f.name, f.kind, f.text, "num", f.optional, None))
+        else:
+            choices = "yes_no" if f.kind == "bool" else f.choices
+            rows.append((f.group, f.name, None, f.text, "text", f.optional, choices))
+    return tuple(rows)
 
 
 #: (group, field, kind, description, type, optional, choices list name)
-INPUTS = (
-    _num("axis", "mass", "mass", "moving mass"),
-    _txt("axis", "orientation", "orientation", "orientations"),
-    _num("axis", "incline", "angle", "incline of the outbound direction (inclined only)"),
-    _num("axis", "friction", "ratio", "guide friction coefficient μ"),
-    _num("axis", "guide_resistance", "force", "seal and guide drag"),
-    *[_num("axis", f"external {p}", "force", f"process force, {p}") for p in PHASE_NAMES],
-    _num("profile", "stroke", "length", "stroke"),
-    _num("profile", "speed", "linear_speed", "feed speed"),
-    _num("profile", "acceleration", "acceleration",
-         "acceleration and deceleration (or give the ramp time)", True),
-    _num("profile", "ramp_time", "time", "acceleration time (or give the acceleration)", True),
-    _num("profile", "dwell", "time", "dwell at each end (unused with cycles per hour)"),
-    _num("profile", "cycles_per_hour", "count",
-         "round trips per hour (blank: the dwell; given: the dwell is what is left)", True),
-    _txt("screw", "kind", "screw kind", "screw_kinds"),
-    _txt("screw", "designation", "designation"),
-    _num("screw", "nominal_diameter", "length", "nominal diameter"),
-    _num("screw", "root_diameter", "length", "root diameter d_r"),
-    _num("screw", "ball_center_diameter", "length", "ball-centre diameter D", True),
-    _num("screw", "lead", "length", "lead"),
-    _num("screw", "starts", "count", "starts"),
-    _num("screw", "length", "length", "overall screw length"),
-    _num("screw", "dynamic_rating", "force", "dynamic load rating Ca", True),
-    _num("screw", "static_rating", "force", "static load rating C0a", True),
-    _num("screw", "nut_rating", "force", "nut load rating (thread screws)", True),
-    _num("screw", "efficiency", "ratio", "forward efficiency (blank: from friction)", True),
-    _num("screw", "back_efficiency", "ratio", "backward efficiency (blank: from friction)", True),
-    _num("screw", "friction", "ratio", "thread or rolling friction coefficient", True),
-    _num("screw", "dn_limit", "dn", "DN limit of the ball nut"),
-    _txt("screw", "accuracy_grade", "accuracy class", optional=True),
-    _txt("screw", "accuracy_standard", "accuracy standard", optional=True),
-    _num("screw", "backlash", "small_length", "backlash of the nut"),
-    _num("screw", "preload", "force", "nut preload"),
-    _txt("screw", "preload_method", "preload method", "preload_methods"),
-    _num("screw", "nut_stiffness", "stiffness", "nut stiffness", True),
-    _num("screw", "inertia", "inertia", "screw inertia (blank: solid cylinder)", True),
-    _txt("screw", "material", "screw material", "materials"),
-    _txt("screw", "nut_material", "nut material", optional=True),
-    _num("installation", "buckling_length", "length", "buckling length (nut to bearing)"),
-    _num("installation", "speed_span", "length", "span between bearings (critical speed)"),
-    _txt("installation", "buckling_supports", "end supports for buckling", "supports"),
-    _txt("installation", "speed_supports", "end supports for critical speed", "supports"),
-    _txt("installation", "convention", "end-fixity convention", "conventions"),
-    _txt("installation", "form", "form (article constants or Euler/beam)", "forms"),
-    _num("installation", "buckling_safety", "ratio", "buckling safety factor"),
-    _num("installation", "speed_margin", "ratio", "fraction of the critical speed allowed"),
-    _num("installation", "bearing_stiffness", "stiffness", "support bearing stiffness", True),
-    _num("installation", "bearing_torque", "torque", "support bearing drag torque"),
-    _txt("installation", "axial_load_on_whirl", "critical-speed check under the peak axial "
-         "force (yes/no)", "yes_no"),
-    _num("motor", "rotor_inertia", "inertia", "rotor inertia"),
-    _num("motor", "rated_torque", "torque", "rated (continuous) torque", True),
-    _num("motor", "peak_torque", "torque", "peak torque", True),
-    _num("motor", "max_speed", "speed", "top speed", True),
-    _num("motor", "coupling_inertia", "inertia", "coupling inertia"),
-    _num("motor", "gear_ratio", "ratio", "gear ratio (motor rev per screw rev)"),
-    _num("motor", "gear_efficiency", "ratio", "gear efficiency"),
-    _num("motor", "counts_per_rev", "count", "encoder counts or steps per rev", True),
-    _num("motor", "microsteps", "count", "microsteps per step"),
-    _num("motor", "inertia_ratio_limit", "ratio", "largest load/rotor inertia ratio"),
-    _num("requirements", "life_hours", "hours", "required rating life", True),
-    _num("requirements", "load_factor", "ratio", "load factor fw"),
-    _num("requirements", "reliability", "ratio", "reliability"),
-    _num("requirements", "static_safety", "ratio", "required static safety factor"),
-    _txt("requirements", "equivalent_load_method", "equivalent load method", "load_methods"),
-    _num("requirements", "allowable_stress", "stress", "allowable root stress"),
-    _num("requirements", "accuracy", "small_length", "required positioning accuracy", True),
-    _num("requirements", "delta_t", "temperature_difference", "temperature rise ΔT"),
-    _num("requirements", "repeatability", "small_length", "repeatability"),
-    _num("requirements", "backlash", "small_length", "allowed backlash", True),
-    _num("requirements", "resolution", "small_length", "required resolution", True),
-)
+INPUTS = _inputs()
 _GROUP_PREFIX = {"axis": "axis", "profile": "profile", "screw": "screw",
                  "installation": "inst", "motor": "motor", "requirements": "req"}
 
@@ -335,6 +274,7 @@ class _Book:
                                   ("conventions", "conventions", conventions()),
                                   ("load_methods", "equivalent load", EQUIVALENT_LOAD_METHODS),
                                   ("preload_methods", "preload methods", preload_methods()),
+                                  ("nut_materials", "nut materials", nut_materials()),
                                   ("yes_no", "yes / no", ("no", "yes"))):
             self._list(name, text, list(items), row)
             row += 3
@@ -462,10 +402,19 @@ class _Axis:
         _text(c, self.units.name)
         c.fill = _YELLOW
         self.book.name(self.n("units"), _ref(ws.title, "C", 3))
-        dvs = {}
-        dv = DataValidation(type="list", formula1="=unit_systems", allow_blank=False)
+        # the numbers below are in these units: changing the cell is refused (it would read
+        # every number in the other system); the unit system written is kept in D3 for read-back
+        _text(ws["D3"], f"fixed at export: every number below is in {self.units.name} units; "
+              "export the case again to work in the other system")
+        ws["D3"].font = Font(color="777777", size=8)
+        dv = DataValidation(type="list", formula1=f'"{self.units.name}"', allow_blank=False,
+                            showErrorMessage=True, errorStyle="stop",
+                            errorTitle="unit system fixed",
+                            error=f"The numbers of this sheet are in {self.units.name} units. "
+                                  "Export the case again in the other unit system instead.")
         ws.add_data_validation(dv)
         dv.add("C3")
+        dvs = {}
         _header(ws, 5, ["group", "input", "value", "unit", "SI value", "SI unit", "key"],
                 [14, 44, 16, 10, 16, 10, 32])
         vals = _input_values(self.axis, self.profile, self.screw, self.inst, self.motor,
@@ -486,8 +435,10 @@ class _Axis:
                 self.book.name(name, _ref(ws.title, "C", row))
                 if choices:
                     if choices not in dvs:
-                        dvs[choices] = DataValidation(type="list", formula1=f"={choices}",
-                                                      allow_blank=optional)
+                        dvs[choices] = DataValidation(
+                            type="list", formula1=f"={choices}", allow_blank=optional,
+                            showErrorMessage=True, errorStyle="stop", errorTitle=text[:32],
+                            error="Choose one of the list (Tables sheet).")
                         ws.add_data_validation(dvs[choices])
                     dvs[choices].add(v.coordinate)
             else:
@@ -495,6 +446,9 @@ class _Axis:
                     v.value = float(self.units.to_display(value, kind) if kind not in
                                     _EXTRA_KINDS else value)
                 v.number_format = "General"
+                self._validate_number(ws, v, schema_field(
+                    group, "external_force" if field.startswith("external ") else field),
+                    kind, optional)
                 ws.cell(row, 4, self.label(kind))
                 si = ws.cell(row, 5)
                 si.value = (f'=IF(C{row}="","",C{row}*{self.size(kind)})' if optional
@@ -515,6 +469,22 @@ class _Axis:
         ws.page_setup.fitToHeight = 0
         ws.sheet_properties.pageSetUpPr.fitToPage = True
         ws.column_dimensions["G"].hidden = False
+
+    def _validate_number(self, ws, cell, field, kind, optional):
+        """Data validation of a numeric input from its schema limits, in display units: a
+        negative mass, text or a date is refused with a message naming what is allowed."""
+        size = 1.0 if kind in _EXTRA_KINDS else self.units.size(kind)
+        lo = -1e300 if field.low is None else field.low / size
+        hi = 1e300 if field.high is None else field.high / size
+        if field.low_open and lo == 0:        # 'greater than 0': from the smallest positive
+            lo = 1e-300
+        dv = DataValidation(type="whole" if field.whole else "decimal", operator="between",
+                            formula1=excel_number(lo), formula2=excel_number(hi),
+                            allow_blank=optional, showErrorMessage=True, errorStyle="stop",
+                            errorTitle=field.name[:32],
+                            error=f"{field.text}: {field.allowed()} (SI units)"[:255])
+        ws.add_data_validation(dv)
+        dv.add(cell.coordinate)
 
     def i(self, key):
         """Defined name of an input (``screw.lead`` -> ``screw_lead``)."""
@@ -1538,6 +1508,11 @@ def _read_axes(wb):
     for title, prefix, selection in axes:
         ws = wb[f"{prefix} Inputs" if prefix else "Inputs"]
         us = unit_system(ws["C3"].value)
+        written = str(ws["D3"].value or "")
+        if written.startswith("fixed at export") and f" in {us.name} units" not in written:
+            raise InputError(f"{ws.title}!C3 (units)", us.name, "must stay the unit system the "
+                             "workbook was written in: the numbers are in those units; export "
+                             "the case again in the other system instead")
         groups = {g: {} for g in _GROUP_PREFIX}
         ext = {}
         for row in ws.iter_rows(min_row=6, max_col=7):

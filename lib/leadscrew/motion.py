@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import checks
+from . import checks, schema
 from .errors import InputError, UnknownNameError
 from .formula import absolute, cos, formula, maximum, minimum, peak_abs, sin, sqrt, sumproduct, \
     total
@@ -128,19 +128,12 @@ class Axis:
     external_force: object = 0.0
 
     def __post_init__(self):
-        checks.positive("mass", self.mass, "kg")
-        checks.choice("orientation", self.orientation, ORIENTATIONS)
-        checks.non_negative("friction", self.friction)
-        checks.non_negative("guide_resistance", self.guide_resistance, "N")
-        if self.orientation == "inclined":
-            checks._check("incline", self.incline, lambda x: -90 <= x <= 90,
-                          "must lie in [-90, 90] degrees", "deg")
+        schema.validate("axis", self)
+        if self.orientation == "inclined" and not -90 <= self.incline <= 90:
+            raise InputError("incline", self.incline, "must lie in [-90, 90] degrees", "deg")
         if isinstance(self.external_force, dict):
-            for name, value in self.external_force.items():
+            for name in self.external_force:
                 checks.choice("external_force phase", name, PHASE_NAMES)
-                checks.finite(f"external_force[{name!r}]", value, "N")
-        else:
-            checks.finite("external_force", self.external_force, "N")
 
     @property
     def angle(self):
@@ -193,22 +186,19 @@ class MoveProfile:
     cycles_per_hour: float = None
 
     def __post_init__(self):
-        s = checks.positive("stroke", self.stroke, "m")
-        v = checks.positive("speed", self.speed, "m/s")
+        schema.validate("profile", self)
+        s, v = self.stroke, self.speed
         if (self.acceleration is None) == (self.ramp_time is None):
             raise InputError("acceleration", self.acceleration,
                              "give exactly one of acceleration or ramp_time")
-        if self.acceleration is not None:
-            checks.positive("acceleration", self.acceleration, "m/s²")
-        else:
-            ta = checks.positive("ramp_time", self.ramp_time, "s")
+        if self.acceleration is None:
+            ta = self.ramp_time
             if v * ta > s:
                 raise InputError("ramp_time", ta, f"is too long: accelerating and decelerating "
                                  f"at {v:g} m/s need {v * ta:g} m, more than the stroke "
                                  f"{s:g} m; must be <= {s / v:g} s", unit="s")
-        checks.non_negative("dwell", self.dwell, "s")
         if self.cycles_per_hour is not None:
-            cph = checks.positive("cycles_per_hour", self.cycles_per_hour)
+            cph = float(self.cycles_per_hour)
             moving = 2 * self.move_time
             if moving > 3600 / cph:
                 raise InputError("cycles_per_hour", cph, f"leaves no time: the two moves take "

@@ -13,7 +13,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from . import checks
+from . import checks, schema
 from .accuracy import error_budget
 from .backlash import _effective_backlash, _flank_sign, flank_held, preload_drag_torque, \
     preload_limit
@@ -41,8 +41,6 @@ __all__ = ["SCREW_KINDS", "FORMS", "Screw", "Installation", "Requirements", "Che
            "Quantity", "Design", "SizingReport", "size_axis"]
 
 SCREW_KINDS = ("ball", "acme", "trapezoidal")
-#: no screw is longer (catalogue ball screws end near 10-15 m): a longer one is a typing error
-MAX_SCREW_LENGTH = 30.0
 #: 'article': the article's constants 14.03e6 psi and 4.76e6 rpm·in; 'euler': Euler's column
 #: and the beam formula from the material's modulus and density.
 FORMS = ("article", "euler")
@@ -117,39 +115,16 @@ class Screw:
     material: str = "steel"
 
     def __post_init__(self):
-        checks.choice("kind", self.kind, SCREW_KINDS)
-        checks.positive("nominal_diameter", self.nominal_diameter, "m")
-        checks.positive("root_diameter", self.root_diameter, "m")
+        schema.validate("screw", self)
         if self.root_diameter >= self.nominal_diameter:
             raise InputError("root_diameter", self.root_diameter,
                              f"must be < nominal_diameter {self.nominal_diameter:g} m", "m")
-        checks.positive("lead", self.lead, "m")
-        checks.positive("length", self.length, "m")
-        if self.length > MAX_SCREW_LENGTH:
-            raise InputError("length", self.length, f"must be at most {MAX_SCREW_LENGTH:g} m "
-                             "(longer than any screw made)", "m")
-        checks.at_least("starts", self.starts, 1)
-        if isinstance(self.starts, bool) or float(self.starts) != int(self.starts):
-            raise InputError("starts", self.starts, "must be a whole number >= 1")
         if self.kind == "ball":
             for name in ("ball_center_diameter", "dynamic_rating", "static_rating"):
                 if getattr(self, name) is None:
                     raise InputError(name, None, "must be given for a ball screw")
-                checks.positive(name, getattr(self, name))
-            checks.positive("dn_limit", self.dn_limit, "mm·rpm")
-        if self.nut_rating is not None:
-            checks.positive("nut_rating", self.nut_rating, "N")
-        if self.efficiency is not None:
-            checks.fraction("efficiency", self.efficiency)
-        if self.back_efficiency is not None:     # 0: the screw does not back-drive
-            checks.fraction("back_efficiency", self.back_efficiency, low_open=False)
-        if self.friction is not None:
-            checks.non_negative("friction", self.friction)
         if self.efficiency is None and self.kind != "ball" and self.friction is None:
             raise InputError("friction", None, "or efficiency must be given for a thread screw")
-        checks.non_negative("backlash", self.backlash, "m")
-        checks.non_negative("preload", self.preload, "N")
-        material(self.material)
 
     @property
     def thread_half_angle(self):
@@ -214,17 +189,7 @@ class Installation:
         return convention_used(self.form, self.convention)
 
     def __post_init__(self):
-        if not isinstance(self.axial_load_on_whirl, (bool, np.bool_)):
-            raise InputError("axial_load_on_whirl", self.axial_load_on_whirl,
-                             "must be True or False")
-        checks.positive("buckling_length", self.buckling_length, "m")
-        checks.positive("speed_span", self.speed_span, "m")
-        end_supports(self.buckling_supports)
-        end_supports(self.speed_supports)
-        checks.choice("form", self.form, FORMS)
-        checks.at_least("buckling_safety", self.buckling_safety, 1.0)
-        checks.fraction("speed_margin", self.speed_margin)
-        checks.non_negative("bearing_torque", self.bearing_torque, "N·m")
+        schema.validate("installation", self)
 
 
 @dataclass(frozen=True)
@@ -244,19 +209,8 @@ class Requirements:
     resolution: float = None
 
     def __post_init__(self):
-        for name, unit in (("life_hours", "h"), ("accuracy", "m"), ("resolution", "m")):
-            if getattr(self, name) is not None:
-                checks.positive(name, getattr(self, name), unit)
-        if self.backlash is not None:
-            checks.non_negative("backlash", self.backlash, "m")
-        checks.at_least("load_factor", self.load_factor, 1.0)
+        schema.validate("requirements", self)
         reliability_factor(self.reliability)           # one of the tabulated reliabilities
-        checks.positive("static_safety", self.static_safety)
-        checks.choice("equivalent_load_method", self.equivalent_load_method,
-                      EQUIVALENT_LOAD_METHODS)
-        checks.positive("allowable_stress", self.allowable_stress, "Pa")
-        checks.finite("delta_t", self.delta_t, "K")
-        checks.non_negative("repeatability", self.repeatability, "m")
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,303 @@
+"""The input schema: every field a sizing takes, written once.
+
+One :class:`Field` per input of an axis, a move profile, a screw, an installation, a motor and
+the requirements: its group and name, its unit kind (a kind of :mod:`leadscrew.units`, in which
+it is shown), what it is, whether it may be left out, and what values are allowed. From this one
+declaration
+
+* the engine's objects validate themselves (:func:`validate`, called by each class on
+  construction: a bad value raises :class:`~leadscrew.errors.InputError` naming the field);
+* the case-file loader takes its sections, fields and units (:mod:`leadscrew.cases`);
+* the workbook writes its Inputs sheet, with data validation from the same limits
+  (:mod:`leadscrew.export`).
+
+Cross-field rules (a root diameter below the nominal diameter, a ramp that fits in the stroke)
+stay with the class that owns them.
+
+    >>> field_of("profile", "stroke").allowed()
+    'must be a finite number > 0 and <= 30'
+    >>> validate("axis", {"mass": -80.0})
+    Traceback (most recent call last):
+    ...
+    leadscrew.errors.InputError: mass: got -80.0 kg, must be a finite number > 0 and <= 1e+06
+"""
+
+import math
+import numbers
+from dataclasses import dataclass
+
+from .errors import InputError, UnknownNameError
+
+__all__ = ["Field", "FIELDS", "GROUPS", "fields_of", "field_of", "validate", "choices",
+           "MAX_LENGTH"]
+
+#: the longest length any input may have [m]: no lead screw or ball screw is made longer
+#: (catalogue ball screws end near 10-15 m); a longer value is a typing error
+MAX_LENGTH = 30.0
+
+#: unit symbols of SI for the messages
+_SI_UNIT = {"length": "m", "small_length": "m", "mass": "kg", "force": "N", "time": "s",
+            "hours": "h", "linear_speed": "m/s", "acceleration": "m/s²", "torque": "N·m",
+            "inertia": "kg·m²", "speed": "rad/s", "stress": "Pa", "angle": "deg",
+            "temperature_difference": "K", "stiffness": "N/m", "dn": "mm·rpm"}
+
+
+@dataclass(frozen=True)
+class Field:
+    """One input: ``low``/``high`` bound a number (``low_open``: the bound itself is not
+    allowed); ``whole``: a whole number; ``choices``: the name of its list of allowed values
+    (:func:`choices`); ``kind`` 'text' for free text, 'bool' for yes/no."""
+
+    group: str
+    name: str
+    kind: str
+    text: str
+    optional: bool = False
+    low: float = None
+    high: float = None
+    low_open: bool = False
+    whole: bool = False
+    choices: str = None
+
+    @property
+    def numeric(self):
+        return self.kind not in ("text", "bool") and self.choices is None
+
+    def allowed(self):
+        """What the field allows, in words (SI units)."""
+        if self.kind == "bool":
+            return "must be True or False"
+        if self.choices is not None:
+            return "must be one of " + ", ".join(repr(c) for c in choices(self.choices))
+        if self.kind == "text":
+            return "must be a text"
+        parts = ["a whole number" if self.whole else "a finite number"]
+        if self.low is not None:
+            parts.append(f"{'>' if self.low_open else '>='} {self.low:g}")
+        if self.high is not None:
+            parts.append(f"{'and ' if self.low is not None else ''}<= {self.high:g}")
+        return "must be " + " ".join(parts)
+
+    def check(self, value, where=None):
+        """``value`` if it is allowed (None for a field that may be left out), else an
+        :class:`InputError` naming ``where`` (default the field's name)."""
+        where = where or self.name
+        if value is None:
+            if self.optional:
+                return None
+            raise InputError(where, None, "must be given")
+        if self.kind == "bool":
+            if not isinstance(value, bool) and type(value).__name__ != "bool_":
+                raise InputError(where, value, self.allowed())
+            return value
+        if self.choices == "supports":              # any common spelling of a support case
+            from .supports import end_supports
+            try:
+                end_supports(value)
+            except InputError as err:
+                raise InputError(where, value, err.allowed) from None
+            return value
+        if self.choices is not None:
+            allowed = choices(self.choices)
+            if not isinstance(value, str) or value not in allowed:
+                raise UnknownNameError(where, value, allowed)
+            return value
+        if self.kind == "text":
+            if not isinstance(value, str):
+                raise InputError(where, value, self.allowed())
+            return value
+        unit = _SI_UNIT.get(self.kind, "")
+        if isinstance(value, (bool, str)) or not isinstance(value, numbers.Real):
+            raise InputError(where, value, self.allowed(), unit=unit)
+        try:
+            x = float(value)
+        except OverflowError:                     # an int such as 10**400
+            raise InputError(where, "a number too large for a float", self.allowed()) from None
+        bad = not math.isfinite(x)
+        bad |= self.whole and not x.is_integer()
+        if self.low is not None:
+            bad |= x <= self.low if self.low_open else x < self.low
+        if self.high is not None:
+            bad |= x > self.high
+        if bad:
+            raise InputError(where, x, self.allowed(), unit=unit)
+        return value
+
+
+def _f(group, name, kind, text, rule="positive", high=None, optional=False, choices=None):
+    low, low_open, whole = {"positive": (0.0, True, False), "non_negative": (0.0, False, False),
+                            "finite": (None, False, False), "fraction": (0.0, True, False),
+                            "fraction0": (0.0, False, False), "whole": (1.0, False, True),
+                            "at_least_1": (1.0, False, False), "choice": (None, False, False),
+                            "text": (None, False, False), "bool": (None, False, False)}[rule]
+    if rule in ("fraction", "fraction0"):
+        high = 1.0 if high is None else high
+    if high is None and kind in ("length",):
+        high = MAX_LENGTH
+    return Field(group, name, "text" if rule == "text" else "bool" if rule == "bool" else kind,
+                 text, optional, low, high, low_open, whole, choices)
+
+
+_L = MAX_LENGTH
+#: every input, by group, in the order of the workbook's Inputs sheet
+FIELDS = (
+    _f("axis", "mass", "mass", "moving mass", high=1e6),
+    _f("axis", "orientation", None, "orientation", "choice", choices="orientations"),
+    _f("axis", "incline", "angle", "incline of the outbound direction (inclined only)",
+       "finite"),
+    _f("axis", "friction", "ratio", "guide friction coefficient μ", "non_negative", high=1.0),
+    _f("axis", "guide_resistance", "force", "seal and guide drag", "non_negative", high=1e8),
+    _f("axis", "external_force", "force", "process force (one value, or one per phase)",
+       "finite"),
+    _f("profile", "stroke", "length", "stroke"),
+    _f("profile", "speed", "linear_speed", "feed speed", high=100.0),
+    _f("profile", "acceleration", "acceleration",
+       "acceleration and deceleration (or give the ramp time)", optional=True, high=1e4),
+    _f("profile", "ramp_time", "time", "acceleration time (or give the acceleration)",
+       optional=True, high=3600.0),
+    _f("profile", "dwell", "time", "dwell at each end (unused with cycles per hour)",
+       "non_negative", high=1e6),
+    _f("profile", "cycles_per_hour", "count",
+       "round trips per hour (blank: the dwell; given: the dwell is what is left)",
+       optional=True, high=1e6),
+    _f("screw", "kind", None, "screw kind", "choice", choices="screw_kinds"),
+    _f("screw", "designation", None, "designation", "text"),
+    _f("screw", "nominal_diameter", "length", "nominal diameter", high=1.0),
+    _f("screw", "root_diameter", "length", "root diameter d_r", high=1.0),
+    _f("screw", "ball_center_diameter", "length", "ball-centre diameter D", optional=True,
+       high=1.0),
+    _f("screw", "lead", "length", "lead", high=1.0),
+    _f("screw", "starts", "count", "starts", "whole", high=12),
+    _f("screw", "length", "length", "overall screw length"),
+    _f("screw", "dynamic_rating", "force", "dynamic load rating Ca", optional=True, high=1e8),
+    _f("screw", "static_rating", "force", "static load rating C0a", optional=True, high=1e8),
+    _f("screw", "nut_rating", "force", "nut load rating (thread screws)", optional=True,
+       high=1e8),
+    _f("screw", "efficiency", "ratio", "forward efficiency (blank: from friction)", "fraction",
+       optional=True),
+    _f("screw", "back_efficiency", "ratio", "backward efficiency (blank: from friction)",
+       "fraction0", optional=True),
+    _f("screw", "friction", "ratio", "thread or rolling friction coefficient", "non_negative",
+       optional=True, high=1.0),
+    _f("screw", "dn_limit", "dn", "DN limit of the ball nut", high=1e6),
+    _f("screw", "accuracy_grade", None, "accuracy class", "text", optional=True),
+    _f("screw", "accuracy_standard", None, "accuracy standard", "text", optional=True),
+    _f("screw", "backlash", "small_length", "backlash of the nut", "non_negative", high=0.01),
+    _f("screw", "preload", "force", "nut preload", "non_negative", high=1e7),
+    _f("screw", "preload_method", None, "preload method", "choice", choices="preload_methods"),
+    _f("screw", "nut_stiffness", "stiffness", "nut stiffness", optional=True, high=1e12),
+    _f("screw", "inertia", "inertia", "screw inertia (blank: solid cylinder)", optional=True,
+       high=1e3),
+    _f("screw", "material", None, "screw material", "choice", choices="materials"),
+    _f("screw", "nut_material", None, "nut material", "choice", optional=True,
+       choices="nut_materials"),
+    _f("installation", "buckling_length", "length", "buckling length (nut to bearing)"),
+    _f("installation", "speed_span", "length", "span between bearings (critical speed)"),
+    _f("installation", "buckling_supports", None, "end supports for buckling", "choice",
+       choices="supports"),
+    _f("installation", "speed_supports", None, "end supports for critical speed", "choice",
+       choices="supports"),
+    _f("installation", "convention", None, "end-fixity convention", "choice",
+       choices="conventions"),
+    _f("installation", "form", None, "form (article constants or Euler/beam)", "choice",
+       choices="forms"),
+    _f("installation", "buckling_safety", "ratio", "buckling safety factor", "at_least_1",
+       high=100.0),
+    _f("installation", "speed_margin", "ratio", "fraction of the critical speed allowed",
+       "fraction"),
+    _f("installation", "bearing_stiffness", "stiffness", "support bearing stiffness",
+       optional=True, high=1e12),
+    _f("installation", "bearing_torque", "torque", "support bearing drag torque",
+       "non_negative", high=1e4),
+    _f("installation", "axial_load_on_whirl", None,
+       "critical-speed check under the peak axial force (yes/no)", "bool"),
+    _f("motor", "rotor_inertia", "inertia", "rotor inertia", "non_negative", high=1e3),
+    _f("motor", "rated_torque", "torque", "rated (continuous) torque", optional=True,
+       high=1e5),
+    _f("motor", "peak_torque", "torque", "peak torque", optional=True, high=1e5),
+    _f("motor", "max_speed", "speed", "top speed", optional=True, high=1e5),
+    _f("motor", "coupling_inertia", "inertia", "coupling inertia", "non_negative", high=1e3),
+    _f("motor", "gear_ratio", "ratio", "gear ratio (motor rev per screw rev)", high=1e4),
+    _f("motor", "gear_efficiency", "ratio", "gear efficiency", "fraction"),
+    _f("motor", "counts_per_rev", "count", "encoder counts or steps per rev", optional=True,
+       high=1e9),
+    _f("motor", "microsteps", "count", "microsteps per step", "at_least_1", high=1e6),
+    _f("motor", "inertia_ratio_limit", "ratio", "largest load/rotor inertia ratio", high=1e6),
+    _f("requirements", "life_hours", "hours", "required rating life", optional=True, high=1e7),
+    _f("requirements", "load_factor", "ratio", "load factor fw", "at_least_1", high=10.0),
+    _f("requirements", "reliability", "ratio", "reliability", "fraction", high=0.99),
+    _f("requirements", "static_safety", "ratio", "required static safety factor", high=100.0),
+    _f("requirements", "equivalent_load_method", None, "equivalent load method", "choice",
+       choices="load_methods"),
+    _f("requirements", "allowable_stress", "stress", "allowable root stress", high=1e10),
+    _f("requirements", "accuracy", "small_length", "required positioning accuracy",
+       optional=True, high=0.1),
+    _f("requirements", "delta_t", "temperature_difference", "temperature rise ΔT", "finite"),
+    _f("requirements", "repeatability", "small_length", "repeatability", "non_negative",
+       high=0.1),
+    _f("requirements", "backlash", "small_length", "allowed backlash", "non_negative",
+       optional=True, high=0.1),
+    _f("requirements", "resolution", "small_length", "required resolution", optional=True,
+       high=0.1),
+)
+GROUPS = ("axis", "profile", "screw", "installation", "motor", "requirements")
+_BY_KEY = {(f.group, f.name): f for f in FIELDS}
+
+
+def fields_of(group):
+    """The fields of ``group``, in order."""
+    if group not in GROUPS:
+        raise UnknownNameError("group", group, GROUPS)
+    return tuple(f for f in FIELDS if f.group == group)
+
+
+def field_of(group, name):
+    """The :class:`Field` ``name`` of ``group``."""
+    try:
+        return _BY_KEY[(group, name)]
+    except KeyError:
+        raise UnknownNameError(f"{group} field", name,
+                               [f.name for f in fields_of(group)]) from None
+
+
+def validate(group, values):
+    """Check every field of ``group`` that ``values`` (an object or a dict) holds; the first
+    bad one raises its :class:`InputError`. A per-phase external force (a dict) is checked
+    value by value."""
+    get = values.get if isinstance(values, dict) else (lambda n: getattr(values, n))
+    have = values if isinstance(values, dict) else None
+    for f in fields_of(group):
+        if have is not None and f.name not in have:
+            continue
+        value = get(f.name)
+        if f.name == "external_force" and isinstance(value, dict):
+            for phase, v in value.items():
+                f.check(v, f"external_force[{phase!r}]")
+            continue
+        f.check(value)
+
+
+def choices(name):
+    """The allowed values of the choice list ``name`` (read when asked, from the module that
+    owns each list)."""
+    from .backlash import preload_methods
+    from .data import materials
+    from .life import EQUIVALENT_LOAD_METHODS
+    from .motion import ORIENTATIONS
+    from .sizing import FORMS, SCREW_KINDS
+    from .supports import SUPPORT_CASES, conventions
+    from .thrust import nut_materials
+    lists = {
+        "orientations": lambda: tuple(ORIENTATIONS),
+        "screw_kinds": lambda: SCREW_KINDS,
+        "preload_methods": lambda: tuple(preload_methods()),
+        "materials": lambda: tuple(materials()),
+        "nut_materials": lambda: tuple(nut_materials()),
+        "supports": lambda: SUPPORT_CASES,
+        "conventions": lambda: tuple(conventions()),
+        "forms": lambda: FORMS,
+        "load_methods": lambda: tuple(EQUIVALENT_LOAD_METHODS),
+    }
+    if name not in lists:
+        raise UnknownNameError("choice list", name, lists)
+    return lists[name]()
