@@ -32,7 +32,7 @@ def thk():
     inst = Installation(1100 * mm, 1100 * mm, "fixed-fixed", "fixed-supported",
                         convention="thk", form="euler")
     motor = Motor(1e-3, max_speed=3000 * rpm, counts_per_rev=2000)
-    req = Requirements(load_factor=1.5, resolution=0.02 * mm)
+    req = Requirements(load_factor=1.5, resolution=0.02 * mm, torque_model="catalogue")
     return axis, profile, screw, inst, motor, req
 
 

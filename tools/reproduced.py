@@ -32,7 +32,8 @@ THK = "THK General Catalog, Ball Screw: example 'High-speed Transfer Equipment'"
 def _thk_cycle():
     axis = Axis(80, friction=0.003, guide_resistance=15)
     t = phases(axis, MoveProfile(1.0, 1.0, ramp_time=0.15, dwell=2.6))
-    d = drive_torques(t, axis, 0.040, 0.9, Motor(1e-3), screw_inertia=1.23e-3 * kg_cm2 * 1200)
+    d = drive_torques(t, axis, 0.040, 0.9, Motor(1e-3), screw_inertia=1.23e-3 * kg_cm2 * 1200,
+                      model="catalogue")
     return t, d
 
 

@@ -1,8 +1,20 @@
 """The drive: reflected inertia, torque in each phase, peak and RMS torque, speed and power.
 
-Conventions of THK's selection procedure: the inertia torque is (J_motor + J_coupling +
-J_screw + J_load)·α without the screw efficiency, and the torque from axial forces other than
-the load's own inertia is F·l/(2π·η). All values in SI units.
+Two torque models (:data:`TORQUE_MODELS`), named in every report and workbook:
+
+* ``"physical"`` (the default) follows the power flow. Where the motor drives the load
+  (F·v > 0) the nut force passes through the forward efficiency, T = F·l/(2π·η1); where the
+  load drives the screw back (lowering a load, braking a move, F·v < 0) through the backward
+  efficiency, T = F·l·η2/(2π): the load helps, and for a self-locking thread (η2 < 0) the motor
+  must drive it down, Shigley's lowering torque. Holding (no motion) needs F·l·max(η2, 0)/(2π).
+  The load's inertia force m·a is part of the nut force and passes through the thread like any
+  other force; only the rotating parts (rotor, coupling, screw) add J·α directly. The reducer
+  follows the same power flow (1/η_g driving, η_g back-driven).
+* ``"catalogue"`` is THK's selection procedure, which reproduces its printed examples: every
+  force other than the load's inertia through 1/η in every phase, and the whole inertia,
+  the load's reflected m·(l/2π)² included, times α without the screw efficiency.
+
+All values in SI units.
 """
 
 from dataclasses import dataclass
@@ -11,11 +23,16 @@ import numpy as np
 
 from . import checks, schema
 from .data import material
-from .formula import absolute, formula, largest, peak_abs, pi
+from .errors import InputError
+from .formula import absolute, formula, largest, maximum, peak_abs, pi, where
 from .motion import _time_rms
 from .thrust import _torque, drive_torque
 
-__all__ = ["load_inertia", "screw_inertia", "Motor", "DriveResult", "drive_torques"]
+__all__ = ["load_inertia", "screw_inertia", "Motor", "DriveResult", "drive_torques",
+           "TORQUE_MODELS"]
+
+#: the drive-torque models: power flow with both efficiencies, or THK's catalogue procedure
+TORQUE_MODELS = ("physical", "catalogue")
 
 
 @formula
@@ -78,14 +95,22 @@ def _total_inertia(rotor_inertia, load_inertia):
 
 
 @formula
-def _phase_torque(force, mass, acceleration, direction, lead, efficiency, preload_torque,
-                  bearing_torque, gear_ratio, gear_efficiency, total_inertia):
-    """Motor torque of one phase: the static part of the force through the screw and the
-    reducer, the drags, and the whole inertia times the motor's angular acceleration."""
+def _phase_torque(force, mass, acceleration, direction, lead, efficiency, back_efficiency,
+                  preload_torque, bearing_torque, gear_ratio, gear_efficiency, total_inertia,
+                  physical):
+    """Motor torque of one phase, signed along the axis: ``physical`` 1 follows the power flow
+    (module docstring), 0 is THK's catalogue procedure."""
     alpha = acceleration * 2 * pi / lead * gear_ratio
-    screw_torque = (_torque(force - mass * acceleration, lead, efficiency)
-                    + direction * (preload_torque + bearing_torque))
-    return screw_torque / (gear_ratio * gear_efficiency) + total_inertia * alpha
+    drags = direction * (preload_torque + bearing_torque)
+    catalogue = ((_torque(force - mass * acceleration, lead, efficiency) + drags)
+                 / (gear_ratio * gear_efficiency) + total_inertia * alpha)
+    power = force * direction
+    through = where(power > 0, 1 / efficiency,
+                    where(power < 0, back_efficiency, maximum(back_efficiency, 0)))
+    screw = force * lead / (2 * pi) * through + drags
+    gear = where(screw * direction > 0, 1 / gear_efficiency, gear_efficiency)
+    rotating = total_inertia - _load_inertia(mass, lead) / gear_ratio**2
+    return where(physical > 0, screw * gear / gear_ratio + rotating * alpha, catalogue)
 
 
 @formula
@@ -187,12 +212,18 @@ class DriveResult:
 
 
 def drive_torques(phase_table, axis, lead, efficiency, motor, *, screw_inertia=0.0,
-                  preload_torque=0.0, bearing_torque=0.0):
+                  preload_torque=0.0, bearing_torque=0.0, back_efficiency=None,
+                  model="physical"):
     r"""Motor torque in each phase of a cycle, with peak, RMS, speed, power and inertia ratio.
+
+    ``model="catalogue"`` (THK):
 
     .. math::
         T_i = \frac{1}{i\,\eta_g}\left[\frac{(F_i - m a_i)\, l}{2\pi\eta} + T_{pre} + T_b\right]
               + \left(J_m + J_c + \frac{J_s + m (l/2\pi)^2}{i^2}\right)\alpha_i
+
+    ``model="physical"`` (default): the whole nut force F_i through η1 where the motor drives,
+    through η2 where the load drives back (module docstring), and (J_m + J_c + J_s/i²)·α_i.
 
     Parameters
     ----------
@@ -205,6 +236,11 @@ def drive_torques(phase_table, axis, lead, efficiency, motor, *, screw_inertia=0
     efficiency : float
         Screw efficiency η in (0, 1]
     motor : Motor
+    back_efficiency : float, optional
+        Backward efficiency η2 <= 1 (negative: self-locking); default 2 − 1/η, the value
+        of a thread whose friction angle gives η (Shigley, power screws)
+    model : str
+        One of :data:`TORQUE_MODELS`
     screw_inertia : float
         J_s [kg·m²] (:func:`screw_inertia`)
     preload_torque, bearing_torque : float
@@ -219,10 +255,18 @@ def drive_torques(phase_table, axis, lead, efficiency, motor, *, screw_inertia=0
     References
     ----------
     .. [1] THK General Catalog, Ball Screw, "Studying the rotational torque" and selection
-       example "high-speed transfer equipment" (T_rms = 1305 N·mm).
+       example "high-speed transfer equipment" (T_rms = 1305 N·mm), the catalogue model.
+    .. [2] Shigley's Mechanical Engineering Design, power screws: raising and lowering torque,
+       self-locking, the physical model.
     """
     l = checks.positive("lead", lead, "m")
     eta = checks.fraction("efficiency", efficiency)
+    checks.choice("model", model, TORQUE_MODELS)
+    eta2 = 2 - 1 / eta if back_efficiency is None else back_efficiency
+    eta2 = checks.finite("back_efficiency", eta2)
+    if eta2 > 1:
+        raise InputError("back_efficiency", eta2, "must be <= 1")
+    physical = 1.0 if model == "physical" else 0.0
     Js = checks.non_negative("screw_inertia", screw_inertia, "kg·m²")
     Tp = checks.non_negative("preload_torque", preload_torque, "N·m")
     Tb = checks.non_negative("bearing_torque", bearing_torque, "N·m")
@@ -234,7 +278,7 @@ def drive_torques(phase_table, axis, lead, efficiency, motor, *, screw_inertia=0
     for p in phase_table:
         alpha = p.acceleration * 2 * pi / l * i          # motor angular acceleration
         torques.append(_phase_torque(p.force, axis.mass, p.acceleration, p.direction, l, eta,
-                                     Tp, Tb, i, eg, J_total))
+                                     eta2, Tp, Tb, i, eg, J_total, physical))
         speeds.append(_motor_speed(p.max_speed, l, i))
         names.append(p.name)
         times.append(p.time)

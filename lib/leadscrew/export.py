@@ -721,27 +721,23 @@ class _Axis:
         self.q(ws, "backlash_effective", _effective_backlash.excel(
             flank_sign=E("flank_sign"), backlash=I("screw.backlash")), "small_length",
             "backlash the axis sees (0 when the load keeps one flank)")
-        friction0 = Expr(f'IF({i("screw.friction")}="",0,{i("screw.friction")})')
+        ball_back = _ball_backward.expr(
+            lead=I("screw.lead"), ball_center_diameter=I("screw.ball_center_diameter"),
+            friction=friction)
+        thread_back = where(
+            Expr(f'{i("screw.friction")}=""'),
+            _back_from_forward.expr(forward=E("efficiency")),
+            _thread_backward.expr(lead=I("screw.lead"), mean_diameter=E("mean_diameter"),
+                                  friction=I("screw.friction"), half_angle_cos=half_cos))
+        self.q(ws, "back_efficiency", "=" + where(
+            Expr(f'{i("screw.back_efficiency")}<>""'), I("screw.back_efficiency"),
+            where(Expr(f'{i("screw.kind")}="ball"'), ball_back, thread_back)).text, "ratio",
+            "backward efficiency η2 (given, or from the lead angle and friction; <= 0: "
+            "self-locking)")
         if "self_locking" in rep:
-            self.q(ws, "self_locking", "=" + where(
-                Expr(f'{i("screw.kind")}="ball"'), Expr('"no"'),
-                where(_locks.expr(lead=I("screw.lead"), mean_diameter=E("mean_diameter"),
-                                      friction=friction0, half_angle_cos=half_cos),
-                      Expr('"yes"'), Expr('"no"'))).text, "text", rep["self_locking"].text)
+            self.q(ws, "self_locking", where(E("back_efficiency") <= 0, "yes", "no"), "text",
+                   rep["self_locking"].text)
         if "holding_torque" in rep:
-            ball_back = _ball_backward.expr(
-                lead=I("screw.lead"), ball_center_diameter=I("screw.ball_center_diameter"),
-                friction=friction)
-            thread_back = where(
-                Expr(f'{i("screw.friction")}=""'),
-                _back_from_forward.expr(forward=E("efficiency")),
-                _thread_backward.expr(lead=I("screw.lead"), mean_diameter=E("mean_diameter"),
-                                          friction=I("screw.friction"),
-                                          half_angle_cos=half_cos))
-            self.q(ws, "back_efficiency", "=" + where(
-                Expr(f'{i("screw.back_efficiency")}<>""'), I("screw.back_efficiency"),
-                where(Expr(f'{i("screw.kind")}="ball"'), ball_back, thread_back)).text, "ratio",
-                "backward efficiency η2 (given, or from the lead angle and friction)")
             self.q(ws, "axis_weight", _axis_weight.excel(mass=I("axis.mass"),
                                                          angle=E("axis_angle")), "force",
                    "weight along the screw the brake holds")
@@ -873,6 +869,9 @@ class _Axis:
             self.q(ws, "total_inertia", _total_inertia.excel(
                 rotor_inertia=I("motor.rotor_inertia"), load_inertia=E("load_inertia")),
                 "inertia", "total inertia at the motor")
+            self.q(ws, "torque_model", "=" + I("requirements.torque_model").text, "text",
+                   rep["torque_model"].text)
+            physical = where(E("torque_model") == "physical", 1, 0)
             pws = self.phases_ws
             for r in rows:
                 c = lambda key: Expr(f"{L[key][0]}{r}")   # noqa: E731
@@ -881,6 +880,7 @@ class _Axis:
                 pws.cell(r, 13, _phase_torque.excel(
                     force=c("force"), mass=I("axis.mass"), acceleration=c("acc"),
                     direction=c("direction"), lead=I("screw.lead"), efficiency=E("efficiency"),
+                    back_efficiency=E("back_efficiency"), physical=physical,
                     preload_torque=E("preload_torque"),
                     bearing_torque=I("installation.bearing_torque"),
                     gear_ratio=I("motor.gear_ratio"), gear_efficiency=I("motor.gear_efficiency"),

@@ -230,6 +230,8 @@ FIELDS = (
     _f("requirements", "equivalent_load_method", None, "equivalent load method", "choice",
        choices="load_methods"),
     _f("requirements", "allowable_stress", "stress", "allowable root stress", high=1e10),
+    _f("requirements", "torque_model", None, "drive torque model (physical: power flow; "
+       "catalogue: THK's procedure)", "choice", choices="torque_models"),
     _f("requirements", "accuracy", "small_length", "required positioning accuracy",
        optional=True, high=0.1),
     _f("requirements", "delta_t", "temperature_difference", "temperature rise ΔT", "finite"),
@@ -282,6 +284,7 @@ def choices(name):
     owns each list)."""
     from .backlash import preload_methods
     from .data import materials
+    from .drive import TORQUE_MODELS
     from .life import EQUIVALENT_LOAD_METHODS
     from .motion import ORIENTATIONS
     from .sizing import FORMS, SCREW_KINDS
@@ -297,6 +300,7 @@ def choices(name):
         "conventions": lambda: tuple(conventions()),
         "forms": lambda: FORMS,
         "load_methods": lambda: tuple(EQUIVALENT_LOAD_METHODS),
+        "torque_models": lambda: TORQUE_MODELS,
     }
     if name not in lists:
         raise UnknownNameError("choice list", name, lists)

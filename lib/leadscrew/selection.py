@@ -423,9 +423,12 @@ def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=Non
         i, eg = motor.gear_ratio, motor.gear_efficiency
         J_load = _inertia_at_motor(motor.coupling_inertia, Js_s[si], ax.axis.mass, lead, i)
         J_tot = _total_inertia(motor.rotor_inertia, J_load)
+        eta2_s = np.array([s.backward_efficiency for s in screws])
+        physical = 1.0 if req.torque_model == "physical" else 0.0
         T = _phase_torque(F[None, :], ax.axis.mass, acc[None, :], direc[None, :],
-                          lead[:, None], eta_s[si][:, None], Tp_s[si][:, None],
-                          inst.bearing_torque, i, eg, J_tot[:, None])
+                          lead[:, None], eta_s[si][:, None], eta2_s[si][:, None],
+                          Tp_s[si][:, None], inst.bearing_torque, i, eg, J_tot[:, None],
+                          physical)
         T_peak = np.max(np.abs(T), axis=1)
         T_rms = np.sqrt(np.sum(T**2 * t[None, :], axis=1) / np.sum(t))
         w_motor = _motor_speed(vmax, lead, i)

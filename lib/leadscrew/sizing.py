@@ -207,6 +207,9 @@ class Requirements:
     repeatability: float = 0.0
     backlash: float = None
     resolution: float = None
+    #: how the drive torque is computed (leadscrew.drive.TORQUE_MODELS): 'physical' follows the
+    #: power flow; 'catalogue' is THK's procedure, which reproduces its printed examples
+    torque_model: str = "physical"
 
     def __post_init__(self):
         schema.validate("requirements", self)
@@ -512,12 +515,12 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
     vertical = axis.orientation != "horizontal"
     moving = np.array([1.0 if p.direction != 0 else 0.0 for p in table])
     held = flank_held(F[moving > 0])
-    put("flank_held", held, "ratio", "does the load keep the nut on one flank?")
+    put("flank_held", held, "text", "does the load keep the nut on one flank?")
     if vertical:
-        locks = screw.kind != "ball" and self_locking(l, screw.mean_diameter,
-                                                      screw.friction or 0.0,
-                                                      screw.thread_half_angle)
-        put("self_locking", "yes" if locks else "no", "ratio", "holds the load without a brake")
+        # self-locking: the load cannot drive the screw back (η2 <= 0), from the friction
+        # and lead angle or from a given efficiency alike
+        locks = screw.backward_efficiency <= 0
+        put("self_locking", "yes" if locks else "no", "text", "holds the load without a brake")
         weight = _axis_weight(axis.mass, axis.angle)
         Th = put("holding_torque", holding_torque(weight, l, screw.backward_efficiency), "torque",
                  "brake torque to hold the load at the screw")
@@ -562,7 +565,11 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
         Js = screw.inertia if screw.inertia is not None else cylinder_inertia(
             screw.nominal_diameter, screw.length, material(screw.material)["density"])
         put("screw_inertia", Js, "inertia", "screw inertia")
+        put("torque_model", req.torque_model, "text", "drive torque model (physical: power "
+            "flow; catalogue: THK's procedure)")
         drive = drive_torques(table, axis, l, eta, motor, screw_inertia=Js,
+                              back_efficiency=screw.backward_efficiency,
+                              model=req.torque_model,
                               preload_torque=preload_T, bearing_torque=inst.bearing_torque)
         put("load_inertia", drive.inertia_load, "inertia", "inertia at the motor, rotor excluded")
         put("peak_torque", drive.peak_torque, "torque", "peak motor torque")

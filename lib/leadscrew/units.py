@@ -122,6 +122,7 @@ _COMMON = {
     "angle_per_s2": ("rad/s²", 1.0),
     "count": ("", 1.0),
     "temperature_difference": ("K", 1.0),
+    "text": ("", 1.0),              # a quantity whose value is a word ('yes', 'physical')
 }
 
 METRIC = UnitSystem("metric", {
