@@ -176,6 +176,14 @@ class Question:
     def is_choice(self):
         return self.choices is not None
 
+    def unit_text(self):
+        """How the answer is typed: 'answer in lbf', or 'answer as a factor (×)'."""
+        if not self.unit:
+            return "answer as a number"
+        if self.unit.startswith("×"):
+            return f"answer as a factor ({self.unit})"
+        return f"answer in {self.unit}"
+
     def tolerance_text(self):
         """The stated tolerance, e.g. '±2 %'."""
         return "" if self.is_choice else f"±{100 * self.tolerance:g} %"
@@ -230,8 +238,7 @@ class Question:
                                           layout=widgets.Layout(width="auto"))
             row = [self.entry, self.button]
         else:
-            self.entry = widgets.Text(placeholder=f"number in {self.unit}" if self.unit
-                                      else "number", continuous_update=False,
+            self.entry = widgets.Text(placeholder="a number", continuous_update=False,
                                       layout=widgets.Layout(width="150px"))
             self.entry.observe(lambda change: self._checked(), names="value")
             note = f"{html.escape(self.unit)} <span style='color:#666'>" \
@@ -262,8 +269,7 @@ class Question:
         lab = f"{self.label}. " if self.label else ""
         if self.is_choice:
             return f"{lab}{self.prompt}\n    choices: " + " | ".join(self.choices)
-        return f"{lab}{self.prompt}  [answer in {self.unit or 'a number'}, " \
-               f"{self.tolerance_text()}]"
+        return f"{lab}{self.prompt}  [{self.unit_text()}, {self.tolerance_text()}]"
 
 
 _FALLBACK = ("Self-check questions: run the notebook (Run ▸ Run All Cells) or open it in "
@@ -332,7 +338,7 @@ class Quiz:
         items = []
         for q in self.questions:
             how = ("choose: " + " · ".join(html.escape(c) for c in q.choices)) if q.is_choice \
-                else f"answer in {html.escape(q.unit or 'a number')}, {q.tolerance_text()}"
+                else f"{html.escape(q.unit_text())}, {q.tolerance_text()}"
             lab = f"<b>{html.escape(q.label)}.</b> " if q.label else ""
             items.append(f"<li style='margin:3px 0'>{lab}{html.escape(q.prompt)} "
                          f"<span style='color:#555'>({how})</span></li>")

@@ -1155,7 +1155,7 @@ def _snapshot_png(png):
 _INLINE = {
     "table": "border-collapse:collapse;font:13px/1.35 sans-serif",
     "th": "background:#34495e;color:#fff;padding:3px 8px;text-align:left",
-    "td": "border-bottom:1px solid #ddd;padding:2px 8px",
+    "td": "border-bottom:1px solid #ddd;padding:2px 8px;text-align:left",
     "td.num": "text-align:right;font-family:monospace",
     "td.pass": "background:#c8e6c9;color:#1b5e20;font-weight:bold;text-align:center",
     "td.fail": "background:#ffcdd2;color:#b71c1c;font-weight:bold;text-align:center",
