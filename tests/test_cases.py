@@ -377,3 +377,15 @@ def test_machine_defaults_errors_name_where_the_value_is_written():
         loads_case(bad, "machine.toml")
     with pytest.raises(CaseError, match=r"defaults: got \[defaults\], is for a machine case"):
         loads_case('name = "one"\n[defaults.axis]\nmass = "1 kg"\n', "one.toml")
+
+
+def test_a_thread_turns_on_its_pitch_diameter():
+    """The mean diameter of a catalogue thread is its pitch diameter from the tables (ASME
+    B1.5 2G: d2 max = (D − P/2) − 0.008·√D; ISO 2904: d2 = d − P/2), not (major + root)/2."""
+    import math
+    from leadscrew.units import inch, mm
+    acme = catalogue_screw("1-5 ACME", 1.0)
+    assert acme.mean_diameter == pytest.approx(((1 - 0.2 / 2) - 0.008 * math.sqrt(1)) * inch,
+                                               abs=0.00005 * inch)       # tables: 4 places
+    tr = catalogue_screw("Tr24x5", 1.0)
+    assert tr.mean_diameter == pytest.approx((24 - 5 / 2) * mm, rel=1e-12)

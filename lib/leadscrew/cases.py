@@ -54,7 +54,7 @@ import tomllib
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 
-from . import schema, units as U
+from . import checks, schema, units as U
 from .backlash import preload_methods
 from .data import data_dir, materials, table
 from .drive import Motor
@@ -276,7 +276,7 @@ SCHEMA.update({
     "selection": {"kinds": "list:kind", "supports": "list:supports_pair",
                   "nut_materials": "list:nut_material", "friction": "number",
                   "length": "length", "designations": "list:text", "material": "choice",
-                  "dn_limit": "number", "top": "int"},
+                  "dn_limit": "number", "top": "int", "min_margin": "number"},
 })
 _CLASSES = {"axis": Axis, "profile": MoveProfile, "installation": Installation, "motor": Motor,
             "requirements": Requirements}
@@ -312,6 +312,10 @@ class Selection:
         DN value of catalogue ball nuts [mm·rpm]
     top : int
         How many candidates the command line lists
+    min_margin : float
+        The least governing margin a candidate must have to pass [-] (0.1: every check with
+        at least 10 % of its limit to spare); one that passes every check by less is
+        "below the minimum margin", not a pass
     """
 
     kinds: tuple = SCREW_KINDS
@@ -323,6 +327,11 @@ class Selection:
     material: str = "steel"
     dn_limit: float = DN_LIMIT
     top: int = 10
+    min_margin: float = 0.0
+
+    def __post_init__(self):
+        object.__setattr__(self, "min_margin", checks.non_negative("min_margin",
+                                                                   self.min_margin))
 
 
 @dataclass(frozen=True)
@@ -963,9 +972,11 @@ def catalogue(nut_materials_=None, friction=THREAD_FRICTION):
             if kind == "acme":
                 D, root = _f(r, "nominal_in", U.inch), _f(r, "minor_max_in", U.inch)
                 lead, maker = _f(r, "lead_in", U.inch), "ASME B1.5 2G"
+                d2 = _f(r, "pitch_max_in", U.inch)
             else:
                 D, root = _f(r, "nominal_mm", U.mm), _f(r, "minor_mm", U.mm)
                 lead, maker = _f(r, "lead_mm", U.mm), "ISO 2904"
+                d2 = _f(r, "pitch_diameter_mm", U.mm)
             if None in (D, root, lead):
                 continue
             dm = (D + root) / 2
@@ -976,7 +987,7 @@ def catalogue(nut_materials_=None, friction=THREAD_FRICTION):
                 rating = nuts[nut]["rating"] * (dm / _REF_MEAN_DIAMETER) ** 2
                 spec = dict(nominal_diameter=D, root_diameter=root, lead=lead,
                             starts=int(r.get("starts") or 1), nut_rating=rating,
-                            nut_material=nut, friction=friction)
+                            nut_material=nut, friction=friction, pitch_diameter=d2)
                 note = (f"{nut} nut rating estimated from the article's 1-in reference screw "
                         f"x (d_m / 0.9375 in)^2")
                 out.append(CatalogueEntry(f"{r['designation']} ({nut} nut)", kind, maker, spec,

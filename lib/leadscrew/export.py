@@ -691,9 +691,11 @@ class _Axis:
                 peak_force=E("peak_force"), static_safety=I("requirements.static_safety")),
                 "force", rep["required_static_rating"].text)
         self.sub(ws, "Efficiency")
-        self.q(ws, "mean_diameter", _thread_mean_diameter.excel(
-            nominal_diameter=I("screw.nominal_diameter"),
-            root_diameter=I("screw.root_diameter")), "length", "thread mean diameter")
+        self.q(ws, "mean_diameter", where(
+            Expr(f'{i("screw.pitch_diameter")}<>""'), I("screw.pitch_diameter"),
+            _thread_mean_diameter.expr(nominal_diameter=I("screw.nominal_diameter"),
+                                       root_diameter=I("screw.root_diameter"))), "length",
+            "thread mean diameter: the pitch diameter, or (nominal + root)/2")
         friction = Expr(f'IF({i("screw.friction")}="",{excel_number(BALL_FRICTION)},'
                         f'{i("screw.friction")})')
         ball = _ball_forward.expr(lead=I("screw.lead"),

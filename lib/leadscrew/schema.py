@@ -164,6 +164,8 @@ FIELDS = (
     _f("screw", "designation", None, "designation", "text"),
     _f("screw", "nominal_diameter", "length", "nominal diameter", high=1.0),
     _f("screw", "root_diameter", "length", "root diameter d_r", high=1.0),
+    _f("screw", "pitch_diameter", "length", "pitch diameter d_2 of a thread (blank: "
+       "(nominal + root)/2)", optional=True, high=1.0),
     _f("screw", "ball_center_diameter", "length", "ball-centre diameter D", optional=True,
        high=1.0),
     _f("screw", "lead", "length", "lead", high=1.0),

@@ -113,6 +113,8 @@ class Screw:
     nut_stiffness: float = None
     inertia: float = None
     material: str = "steel"
+    #: thread pitch diameter d_2 [m] (the thread tables give it); None: (nominal + root)/2
+    pitch_diameter: float = None
 
     def __post_init__(self):
         schema.validate("screw", self)
@@ -134,6 +136,8 @@ class Screw:
     def mean_diameter(self):
         if self.kind == "ball":
             return self.ball_center_diameter
+        if self.pitch_diameter is not None:      # the thread's own mean (pitch) diameter
+            return self.pitch_diameter
         return _thread_mean_diameter(self.nominal_diameter, self.root_diameter)
 
     @property
