@@ -1,6 +1,7 @@
 """The command line, run as a user runs it: a subprocess on the example cases."""
 
 import json
+import re
 import subprocess
 import sys
 
@@ -191,3 +192,48 @@ def test_broken_pipe_folder_and_unwritable_targets_give_one_line_not_a_traceback
                             str(target), "--force"], capture_output=True, text=True)
         assert r.returncode != 0 and "Traceback" not in r.stderr, r.stderr
         assert len(r.stderr.strip().splitlines()) == 1 and named in r.stderr
+
+
+def _ranked(stdout):
+    """(rank, designation) of the rows a `select` table prints."""
+    rows = (re.match(r"(\d+)\s+(.+?)\s+(ball|acme|trapezoidal)\s", line)
+            for line in stdout.splitlines())
+    return [(int(m.group(1)), m.group(2)) for m in rows if m]
+
+
+def test_select_lists_each_screw_once_and_all_lists_every_mounting():
+    r = run("select", CASES / "thk_transfer.toml", "--top", "30")
+    assert r.returncode == 0, r.stderr
+    rows = _ranked(r.stdout)
+    names = [d for _, d in rows]
+    assert len(names) == len(set(names)) == 11          # the 11 screws that pass
+    assert "each ranked once on its best mounting" in r.stdout
+    assert "ball nut DN limit" in r.stdout and "dn_limit" not in r.stdout
+    every = run("select", CASES / "thk_transfer.toml", "--all", "--top", "500")
+    designations = [d for _, d in _ranked(every.stdout)]
+    assert len(designations) == 144 and designations[:2] == ["THK WTF2040-2"] * 2
+
+
+def test_select_min_margin():
+    plain = run("select", CASES / "thk_transfer.toml", "--top", "1")
+    assert _ranked(plain.stdout) == [(1, "THK WTF2040-2")]
+    for given in ("0.1", "10%"):
+        r = run("select", CASES / "thk_transfer.toml", "--min-margin", given, "--top", "30")
+        assert r.returncode == 0, r.stderr
+        assert "12 pass with a margin of at least +10.0 %" in r.stdout
+        assert "10 below the minimum margin" in r.stdout
+        rows = _ranked(r.stdout)
+        assert rows[0] == (1, "HIWIN R25-25K2-FSCDIN") and len(rows) == 6
+        margins = [float(m) for m in re.findall(r"\+(\d+\.\d) %", r.stdout.split("\n", 1)[1])]
+        assert margins and min(margins) >= 10.0
+    every = run("select", CASES / "thk_transfer.toml", "--min-margin", "0.1", "--all",
+                "--top", "500")
+    assert "below the minimum margin" in every.stdout
+    none = run("select", CASES / "thk_transfer.toml", "--min-margin", "900%")
+    assert none.returncode == 0
+    assert "no candidate passes every check with the minimum margin" in none.stdout
+    assert "below the minimum margin" in none.stdout
+    for bad, says in (("-0.1", "must be a margin >= 0"), ("lots", "must be a fraction"),
+                      ("5", "write a margin above 100 % with a % sign")):
+        r = run("select", CASES / "thk_transfer.toml", "--min-margin", bad)
+        assert r.returncode == 2 and says in r.stderr and "Traceback" not in r.stderr

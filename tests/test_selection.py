@@ -74,8 +74,10 @@ def _equals_size_axis(ax):
 def test_thk_case_ranks_and_rejects():
     ax = load_case(CASES / "thk_transfer.toml").axis()
     result = select_axis(ax)
+    every = result.to_frame(unique=False)
+    assert len(every) == result.count
     frame = result.to_frame()
-    assert len(frame) == result.count
+    assert len(frame) == result.screw_count and frame["designation"].is_unique
     assert frame["passed"].iloc[0]
     # the case's own screw is among the passing candidates
     assert "THK WTF2040-2" in set(frame.loc[frame["passed"], "designation"])
@@ -83,8 +85,8 @@ def test_thk_case_ranks_and_rejects():
     assert (rejected["rejected by"] != "").all()
     # a 5 mm lead at 1 m/s spins 12,000 rpm: the DN or critical speed rejects it
     r5 = rejected[rejected["lead [mm]"] == 5]
-    assert set(r5["rejected by"]) <= {"dn_limit", "critical_speed", "motor_speed",
-                                      "peak_torque", "catalogue length"}
+    assert set(r5["rejected by"]) <= {"ball nut DN limit", "critical speed", "motor speed",
+                                      "motor peak torque", "catalogue length"}
     assert result.rejections().sum() == (~result.passed).sum()
 
 
@@ -161,3 +163,121 @@ def test_the_cases_own_screw_is_screened_with_its_overrides():
     assert {s.length for s in others} == {1.1}
     assert {s.material for s in others} == {ax.selection.material}
     assert all(s.inertia is None for s in others)
+
+
+# --- the ranking: each screw once on its best mounting, a minimum margin, check names ---------
+
+def _all_axes():
+    return [ax for path in example_cases() for ax in load_case(path).axes.values()]
+
+
+@pytest.mark.parametrize("ax", list(_axes()))
+def test_the_ranking_lists_each_screw_once_on_its_best_mounting(ax):
+    result = select_axis(ax)
+    every, once = result.order(unique=False), result.order()
+    assert sorted(every) == list(range(result.count))
+    assert len(once) == result.screw_count
+    assert len(set(result.screw_index[once])) == len(once)
+    # the unique ranking keeps the order of the full one
+    position = {int(i): k for k, i in enumerate(every)}
+    assert [position[int(i)] for i in once] == sorted(position[int(i)] for i in once)
+    tier = np.where(result.passed, 0, np.where(result.below_minimum, 1, 2))
+    for i in once:
+        mine = np.flatnonzero(result.screw_index == result.screw_index[i])
+        best = min(mine, key=lambda j: (tier[j], -result.governing_margin[j], j))
+        assert i == best
+    frame = result.to_frame()
+    assert frame["designation"].is_unique and len(frame) == result.screw_count
+    assert list(frame.index) == list(range(1, len(frame) + 1))
+    assert result.passed_screws == int(frame["passed"].sum())
+    assert result.rejections(unique=True).sum() == (~frame["passed"]).sum()
+
+
+def test_a_passing_mounting_ranks_before_a_failing_one_and_ties_go_to_the_first_screened():
+    ax = load_case(CASES / "thk_transfer.toml").axis()
+    # fixed-free (screened first) fails screws that pass fixed-fixed
+    result = screen(ax, supports=[("fixed-free", "fixed-free"), ("fixed-fixed", "fixed-fixed")])
+    split = 0
+    for i in result.order():
+        mine = np.flatnonzero(result.screw_index == result.screw_index[i])
+        if result.passed[mine].any():
+            assert result.passed[i]
+            split += not result.passed[mine].all()
+            assert result.buckling_supports[i] == "fixed-fixed" or result.passed[mine].all()
+    assert split >= 10
+    # THK's own case: both mountings give WTF2040-2 the same margin; the first one screened
+    # (the case's fixed-fixed / fixed-supported) is the one ranked
+    result = select_axis(ax)
+    first = result.order()[0]
+    assert result.screws[result.screw_index[first]].designation == "THK WTF2040-2"
+    assert (result.buckling_supports[first], result.speed_supports[first]) == \
+        ("fixed-fixed", "fixed-supported")
+    again = select_axis(ax)
+    assert np.array_equal(again.order(), result.order())
+    assert np.array_equal(again.order(unique=False), result.order(unique=False))
+
+
+def test_a_minimum_margin_turns_thin_passes_into_below_the_minimum_margin():
+    from leadscrew.selection import BELOW_MINIMUM
+    ax = load_case(CASES / "thk_transfer.toml").axis()
+    base = select_axis(ax)
+    assert base.required_margin == 0 and not base.below_minimum.any()
+    need = replace(base, min_margin=0.1)
+    gm = base.governing_margin
+    thin = base.passed & (gm < 0.1)
+    assert thin.any() and (need.below_minimum == thin).all()
+    assert (need.passed == (base.passed & ~thin)).all()
+    assert set(need.rejected_by()[thin]) == {BELOW_MINIMUM}
+    assert set(need.status()[thin]) == {BELOW_MINIMUM}
+    assert set(need.status()[need.passed]) == {"pass"}
+    frame = need.to_frame()
+    assert (frame.loc[frame["passed"], "margin"] >= 0.1).all()
+    # rank 1 (WTF2040-2 at +0.0 %) is no longer a pass; the first pass has >= 10 %
+    assert frame["designation"].iloc[0] != "THK WTF2040-2"
+    row = frame[frame["designation"] == "THK WTF2040-2"].iloc[0]
+    assert not row["passed"] and row["rejected by"] == BELOW_MINIMUM
+    # below-minimum screws come right after the passing ones, nearest to passing first
+    rest = frame[~frame["passed"]]
+    assert (rest["rejected by"].iloc[:int((rest["rejected by"] == BELOW_MINIMUM).sum())]
+            == BELOW_MINIMUM).all()
+
+
+def test_min_margin_from_the_case_file_and_its_checks():
+    from leadscrew.cases import CaseError, loads_case
+    text = (CASES / "thk_transfer.toml").read_text() + "min_margin = 0.1\n"
+    ax = loads_case(text, source="t.toml").axis()
+    assert ax.selection.min_margin == 0.1
+    result = select_axis(ax)
+    assert result.required_margin == 0.1
+    assert result.passed_count == int((result.governing_margin >= 0.1).sum())
+    for bad, says in (("-0.1", ">= 0"), ('"ten"', "number")):
+        with pytest.raises(CaseError, match=rf"selection\.min_margin: got .*{says}"):
+            loads_case(text.replace("min_margin = 0.1", f"min_margin = {bad}"), source="t.toml")
+    from leadscrew.selection import candidate_table
+    res, table = candidate_table(load_case(CASES / "thk_transfer.toml").axis(), top=50,
+                                 min_margin=0.1)
+    assert res.required_margin == 0.1 and table["designation"].is_unique
+    assert len(table) == res.passed_screws
+    _, every = candidate_table(load_case(CASES / "thk_transfer.toml").axis(), top=500,
+                               show_all=True, unique=False)
+    assert len(every) == res.count
+
+
+def test_checks_are_named_as_the_report_names_them():
+    from leadscrew.selection import CHECK_NAMES, check_name
+    assert set(KEYS) <= set(CHECK_NAMES)
+    seen = set()
+    for ax in _all_axes():
+        if ax.screw is None:
+            continue
+        for c in ax.report().checks:
+            assert CHECK_NAMES[c.key] == c.name, c.key
+            seen.add(c.key)
+    assert len(seen) >= 10
+    assert check_name("dn_limit") == "ball nut DN limit"
+    assert check_name("catalogue length") == "catalogue length"
+    result = select_axis(load_case(CASES / "thk_transfer.toml").axis())
+    frame = result.to_frame()
+    assert set(frame["governing"]) <= set(CHECK_NAMES.values())
+    assert not set(frame["rejected by"]) & (set(KEYS) - set(CHECK_NAMES.values()))
+    assert "ball nut DN limit" in set(result.rejections().index)

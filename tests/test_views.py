@@ -426,7 +426,7 @@ def test_sizing_view_exports_the_chosen_candidate(tmp_path):
     cand = wb["Candidates"]
     assert [c.value for c in cand[4]][:2] == ["rank", "designation"]
     assert sum(1 for row in cand.iter_rows(min_row=5) if row[1].value) == \
-        v.result["selection"].count
+        v.result["selection"].screw_count          # each screw once, on its best mounting
     # a second click without 'overwrite' says so and leaves the file as it was
     stamp = path.read_bytes()
     v.controls["mass"].value = 150.0

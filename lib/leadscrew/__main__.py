@@ -1,7 +1,8 @@
 """The command line: size an axis, screen the catalogues, export a workbook.
 
     python -m leadscrew report CASE [--axis X] [--units inch|metric] [--format text|json|html]
-    python -m leadscrew select CASE [--axis X] [--top N] [--units inch|metric]
+    python -m leadscrew select CASE [--axis X] [--top N] [--units inch|metric] [--min-margin M]
+                                    [--all]
     python -m leadscrew export CASE -o FILE.xlsx [--force] [--no-candidates]
     python -m leadscrew import FILE.xlsx -o CASE.toml [--force]
 
@@ -39,7 +40,14 @@ def build_parser():
     s.add_argument("--top", type=int, default=None, help="how many candidates to list "
                    "(default: the case's [selection] top, 10)")
     s.add_argument("--units", choices=("metric", "inch"), help="display units")
-    s.add_argument("--all", action="store_true", help="also list the rejected candidates")
+    s.add_argument("--min-margin", metavar="M", default=None,
+                   help="the least governing margin a candidate must have to pass, a fraction "
+                   "(0.1) or a percentage (10%%); default: the case's [selection] min_margin, "
+                   "0. A candidate that passes every check by less is listed as 'below the "
+                   "minimum margin'")
+    s.add_argument("--all", action="store_true", help="list every candidate: the rejected "
+                   "ones too, and each screw on every mounting screened (by default each screw "
+                   "is listed once, on its best mounting)")
 
     e = sub.add_parser("export", help="write the case to an Excel workbook")
     e.add_argument("case", help="case file (.toml)")
@@ -117,18 +125,62 @@ def _report_json(case, names, units, out):
     out.write("\n")
 
 
-def _select(case, names, top, units, show_all, out):
+def _min_margin(text):
+    """``--min-margin``: a fraction ('0.1') or a percentage ('10%'), >= 0."""
+    if text is None:
+        return None
+    t = str(text).strip()
+    try:
+        value = float(t[:-1]) / 100 if t.endswith("%") else float(t)
+    except ValueError:
+        raise InputError("--min-margin", text, "must be a fraction such as 0.1 or a "
+                         "percentage such as 10%") from None
+    if not (math.isfinite(value) and value >= 0):
+        raise InputError("--min-margin", text, "must be a margin >= 0 (0.1 or 10%)")
+    if value > 1 and not t.endswith("%"):
+        raise InputError("--min-margin", text, "must be a fraction <= 1 (0.05 for 5 %); "
+                         "write a margin above 100 % with a % sign")
+    return value
+
+
+def _percent(fraction):
+    return f"{100 * fraction:+.1f} %" if math.isfinite(fraction) else ""
+
+
+def selection_summary(result, unique=True):
+    """The line that heads a ranking (the command line and notebook 07 print the same):
+    how many candidates were screened and passed, how many screws that is, the minimum
+    margin in force and how many fall below it (``unique``: the ranking lists each screw
+    once)."""
+    need = result.required_margin
+    text = f"{result.count} candidates screened, {result.passed_count} pass"
+    if need > 0:
+        text += f" with a margin of at least {_percent(need)}"
+    text += (f" ({result.passed_screws} of {result.screw_count} screws, "
+             + ("each ranked once on its best mounting)" if unique else
+                "each on every mounting screened)"))
+    below = int(result.below_minimum.sum())
+    if need > 0 and below:
+        text += f"; {below} below the minimum margin"
+    return text
+
+
+def _select(case, names, top, units, show_all, out, min_margin=None):
     import pandas as pd
     from .selection import candidate_table
     for name in names:
-        result, shown = candidate_table(case.axis(name), top, units, show_all)
-        print(f"{_title(case, name)}: {result.count} candidates screened, "
-              f"{result.passed_count} pass", file=out)
+        result, shown = candidate_table(case.axis(name), top, units, show_all,
+                                        unique=not show_all, min_margin=min_margin)
+        print(f"{_title(case, name)}: {selection_summary(result, not show_all)}", file=out)
         if shown.empty:
-            print("no candidate passes every check; the most common rejections:", file=out)
-            print(result.rejections().head(10).to_string(), file=out)
+            print("no candidate passes every check" + (" with the minimum margin"
+                                                       if result.required_margin > 0 else "")
+                  + "; what rejects each screw (on its best mounting):", file=out)
+            print(result.rejections(unique=True).head(10).to_string(), file=out)
         else:
-            with pd.option_context("display.width", 160, "display.max_columns", 30,
+            shown = shown.copy()
+            shown["margin"] = [_percent(m) for m in shown["margin"]]
+            with pd.option_context("display.width", 200, "display.max_columns", 30,
                                    "display.max_colwidth", 48):
                 print(shown.to_string(float_format=lambda v: f"{v:.4g}"), file=out)
         print(file=out)
@@ -220,7 +272,8 @@ def main(argv=None):
         if args.command == "select":
             if args.top is not None and args.top < 1:
                 raise InputError("--top", args.top, "must be a whole number >= 1")
-            _select(case, names, args.top, units, args.all, out)
+            _select(case, names, args.top, units, args.all, out,
+                    _min_margin(args.min_margin))
             return 0
         if args.command == "export":
             return _export(case, args.output, args.force, out, not args.no_candidates)

@@ -60,8 +60,8 @@ from .thrust import ARTICLE_BUCKLING_CONSTANT, buckling_load_article, buckling_l
     column_load, euler_constant, root_section_load, static_safety_factor
 from .units import unit_system
 
-__all__ = ["CHECKS", "SelectionResult", "screen", "select_axis", "catalogue_candidates",
-           "candidate_table"]
+__all__ = ["CHECKS", "CHECK_NAMES", "BELOW_MINIMUM", "check_name", "SelectionResult", "screen",
+           "select_axis", "catalogue_candidates", "candidate_table"]
 
 #: The checks of the screen, in the order of :func:`leadscrew.sizing.size_axis` (a ball screw
 #: has dn_limit ... preload, a thread nut_rating in their place), with their sense.
@@ -71,6 +71,26 @@ CHECKS = (("buckling", "max"), ("root_section", "max"), ("critical_speed", "max"
           ("peak_torque", "max"), ("rms_torque", "max"), ("motor_speed", "max"),
           ("inertia_ratio", "max"), ("resolution", "max"))
 _KEYS = tuple(k for k, _ in CHECKS)
+#: The human name of each check, as the sizing report names it (``Check.name`` of
+#: :func:`leadscrew.sizing.size_axis`; ``tests/test_selection.py`` holds the two equal). The
+#: ranking, its tables and the views show these, never the keys.
+CHECK_NAMES = {"buckling": "column buckling", "root_section": "root section stress",
+               "critical_speed": "critical speed", "dn_limit": "ball nut DN limit",
+               "static_safety": "static safety factor", "life": "rating life",
+               "preload": "preload within limit", "nut_rating": "nut load rating",
+               "holding": "brake torque to hold", "backlash": "backlash (effective)",
+               "accuracy": "positioning accuracy", "peak_torque": "motor peak torque",
+               "rms_torque": "motor RMS torque", "motor_speed": "motor speed",
+               "inertia_ratio": "inertia ratio", "resolution": "resolution"}
+_NAMES = tuple(CHECK_NAMES[k] for k in _KEYS)
+#: what a candidate that passes every check, but by less than the minimum margin, is called
+BELOW_MINIMUM = "below the minimum margin"
+
+
+def check_name(key):
+    """The human name of check ``key`` ('dn_limit' -> 'ball nut DN limit'); other text as
+    given ('catalogue length')."""
+    return CHECK_NAMES.get(key, key)
 
 
 def _with_case_screw(screws, own):
@@ -132,10 +152,33 @@ class SelectionResult:
     #: the stroke and both spans fit on the candidate's screw (else it fails, and its report
     #: is refused: sizing.check_fits)
     fits: np.ndarray = None
+    #: the least governing margin a candidate must have to pass (a fraction, >= 0); None: the
+    #: axis' ``[selection] min_margin`` (0 without an axis case)
+    min_margin: float = None
 
     @property
     def count(self):
         return int(self.screw_index.size)
+
+    @property
+    def required_margin(self):
+        """The minimum governing margin in force: :attr:`min_margin`, else the axis'
+        ``[selection] min_margin``, else 0."""
+        if self.min_margin is not None:
+            return float(self.min_margin)
+        sel = getattr(self.axis_case, "selection", None)
+        return float(getattr(sel, "min_margin", 0.0) or 0.0)
+
+    @property
+    def screw_count(self):
+        """How many screws were screened (each on every mounting)."""
+        return int(np.unique(self.screw_index).size)
+
+    @property
+    def passed_screws(self):
+        """How many screws pass on at least one mounting (the rows of the ranking that
+        pass)."""
+        return int(np.unique(self.screw_index[self.passed]).size)
 
     @property
     def governing(self):
@@ -147,9 +190,9 @@ class SelectionResult:
         m = np.where(np.isnan(self.margins), np.inf, self.margins)
         return m[np.arange(m.shape[0]), self.governing]
 
-    @property
-    def passed(self):
-        ok = self.governing_margin >= 0
+    def _buildable(self):
+        """The screw is listed that long and the axis fits on it."""
+        ok = np.ones(self.count, bool)
         if self.length_ok is not None:
             ok &= self.length_ok
         if self.fits is not None:
@@ -157,19 +200,44 @@ class SelectionResult:
         return ok
 
     @property
+    def passed(self):
+        """Per candidate: every check passes with at least :attr:`required_margin` to spare,
+        the screw is listed that long and the axis fits on it."""
+        return (self.governing_margin >= self.required_margin) & self._buildable()
+
+    @property
+    def below_minimum(self):
+        """Per candidate: every check passes, but the governing margin is below
+        :attr:`required_margin` (not a pass: :data:`BELOW_MINIMUM`)."""
+        gm = self.governing_margin
+        return (gm >= 0) & (gm < self.required_margin) & self._buildable()
+
+    @property
     def passed_count(self):
         return int(self.passed.sum())
 
+    @property
+    def governing_names(self):
+        """Per candidate: the human name of its governing check (:data:`CHECK_NAMES`)."""
+        return np.array(_NAMES, dtype=object)[self.governing]
+
+    def status(self):
+        """Per candidate: 'pass', :data:`BELOW_MINIMUM` or 'fail'."""
+        return np.where(self.passed, "pass", np.where(self.below_minimum, BELOW_MINIMUM,
+                                                      "fail")).astype(object)
+
     def rejected_by(self):
-        """Per candidate: the check that rejects it (its least-margin failing check,
-        'catalogue length' when the screw is longer than the maker lists, 'screw too short'
-        when the stroke or a span does not fit on it), or ''."""
-        gov = np.array(_KEYS, dtype=object)[self.governing]
-        out = np.where(self.governing_margin < 0, gov, "")
+        """Per candidate: what rejects it, or '' when it passes: its least-margin failing check
+        by name ('ball nut DN limit', :data:`CHECK_NAMES`), 'catalogue length' when the screw is
+        longer than the maker lists, 'screw too short' when the stroke or a span does not fit
+        on it, :data:`BELOW_MINIMUM` when every check passes by less than
+        :attr:`required_margin`."""
+        out = np.where(self.governing_margin < 0, self.governing_names, "").astype(object)
         if self.length_ok is not None:
             out = np.where(~self.length_ok & (out == ""), "catalogue length", out)
         if self.fits is not None:
             out = np.where(~self.fits, "screw too short", out)
+        out = np.where(self.below_minimum, BELOW_MINIMUM, out)
         return out
 
     def candidate(self, i):
@@ -188,24 +256,60 @@ class SelectionResult:
         s, inst = self.candidate(i)
         return ax.design._replace(screw=s, installation=inst).size(s.designation)
 
-    def order(self):
-        """Ranking: passing candidates first, smallest screw first (nominal diameter, then
-        lead), the larger governing margin breaking ties; then the rejected ones, nearest to
-        passing first."""
+    def _tier(self):
+        """0 pass, 1 below the minimum margin, 2 fail (per candidate)."""
+        return np.where(self.passed, 0, np.where(self.below_minimum, 1, 2))
+
+    def _designation_rank(self):
+        names = np.array([s.designation for s in self.screws], dtype=str)
+        return np.unique(names, return_inverse=True)[1].reshape(-1)[self.screw_index]
+
+    def best_mountings(self):
+        """The candidate index of each screw's best mounting (its support pair and spans), in
+        the order of :attr:`screws`: a passing mounting before one below the minimum margin
+        before a failing one, then the largest governing margin, then the first screened."""
+        idx = np.arange(self.count)
+        key = np.lexsort((idx, -self.governing_margin, self._tier(), self.screw_index))
+        s = self.screw_index[key]
+        first = np.r_[True, s[1:] != s[:-1]] if s.size else np.zeros(0, bool)
+        return key[first]
+
+    def order(self, unique=True):
+        """The ranking, as candidate indices.
+
+        Passing candidates first, smallest screw first (nominal diameter), the larger governing
+        margin breaking ties; then the others, nearest to passing first (the largest governing
+        margin). Equal keys go by designation, then by the order screened, so the ranking is
+        the same on every run.
+
+        ``unique`` (the default): each screw once, on its best mounting
+        (:meth:`best_mountings`); ``unique=False``: every candidate, each screw on every
+        mounting screened.
+        """
         d = np.array([s.nominal_diameter for s in self.screws])[self.screw_index]
         passed = self.passed
-        key_pass = np.lexsort((-self.governing_margin, d))
-        key_fail = np.argsort(-self.governing_margin, kind="stable")
-        return np.concatenate([key_pass[passed[key_pass]], key_fail[~passed[key_fail]]])
+        idx = np.arange(self.count)
+        name = self._designation_rank()
+        gm = self.governing_margin
+        key_pass = np.lexsort((idx, name, -gm, d))
+        key_fail = np.lexsort((idx, name, -gm))
+        full = np.concatenate([key_pass[passed[key_pass]], key_fail[~passed[key_fail]]])
+        if not unique:
+            return full
+        keep = np.zeros(self.count, bool)
+        keep[self.best_mountings()] = True
+        return full[keep[full]]
 
-    def to_frame(self, units="metric"):
-        """Ranked table of the candidates (see :meth:`order`), shown in ``units``."""
+    def to_frame(self, units="metric", unique=True):
+        """Ranked table of the candidates (see :meth:`order`; ``unique``: each screw once on
+        its best mounting), shown in ``units``. The checks are named as the sizing report
+        names them (:data:`CHECK_NAMES`)."""
         import pandas as pd
         us = unit_system(units)
-        idx = self.order()
+        idx = self.order(unique)
         s = self.screw_index[idx]
         sc = self.screws
-        gov = np.array(_KEYS, dtype=object)[self.governing[idx]]
+        gov = self.governing_names[idx]
         L = us.label("length")
         frame = pd.DataFrame({
             "designation": [sc[j].designation for j in s],
@@ -229,17 +333,22 @@ class SelectionResult:
         frame.index = pd.RangeIndex(1, len(frame) + 1, name="rank")
         return frame
 
-    def rejections(self):
-        """How many candidates each check rejects."""
+    def rejections(self, unique=False):
+        """How many candidates each check rejects (``unique``: how many screws, each judged
+        on its best mounting), the most first; equal counts by name."""
         import pandas as pd
         r = self.rejected_by()
+        if unique:
+            r = r[self.best_mountings()]
         r = r[r != ""]
-        return pd.Series(r).value_counts().rename_axis("rejected by").rename("candidates")
+        counts = pd.Series(r, dtype=object).value_counts()
+        counts = counts.iloc[np.lexsort((counts.index.to_numpy(dtype=str),
+                                         -counts.to_numpy()))]
+        return counts.rename_axis("rejected by").rename("screws" if unique else "candidates")
 
     def by_screw(self, units="metric"):
-        """One row per screw: its best candidate, or the check that rejects every variant."""
-        frame = self.to_frame(units)
-        return frame.drop_duplicates("designation").reset_index(drop=True)
+        """One row per screw: its best mounting (:meth:`to_frame` with ``unique=True``)."""
+        return self.to_frame(units, unique=True).reset_index(drop=True)
 
     def _repr_html_(self):
         return self.to_frame().head(20).to_html(float_format=lambda x: f"{x:.4g}")
@@ -501,12 +610,15 @@ def select_axis(axis_case, **kwargs):
     return screen(axis_case, **kwargs)
 
 
-def candidate_table(axis_case, top=None, units="metric", show_all=False):
+def candidate_table(axis_case, top=None, units="metric", show_all=False, unique=True,
+                    min_margin=None):
     """The ranked candidates of an axis as ``python -m leadscrew select`` lists them.
 
     Returns ``(result, table)``: the :class:`SelectionResult` and the first ``top`` rows
     (default the axis' [selection] top) of :meth:`SelectionResult.to_frame` in ``units``, the
-    passing candidates only unless ``show_all``, without the 'passed' column. The Excel export
+    passing candidates only unless ``show_all``, without the 'passed' column. ``unique`` (the
+    default): each screw once, on its best mounting; ``unique=False``: every mounting.
+    ``min_margin`` (a fraction) overrides the axis' ``[selection] min_margin``. The Excel export
     writes the same table to its Candidates sheet.
 
     >>> from leadscrew.cases import load_case, example_cases
@@ -514,9 +626,14 @@ def candidate_table(axis_case, top=None, units="metric", show_all=False):
     >>> result, table = candidate_table(case.axis(), top=3)
     >>> len(table), "passed" in table.columns, table.index.name
     (3, False, 'rank')
+    >>> table["designation"].is_unique
+    True
     """
+    if min_margin is not None:
+        axis_case = replace(axis_case, selection=replace(axis_case.selection,
+                                                         min_margin=min_margin))
     result = select_axis(axis_case)
     n = top if top is not None else axis_case.selection.top
-    frame = result.to_frame(units)
+    frame = result.to_frame(units, unique=unique)
     shown = frame if show_all else frame[frame["passed"]]
     return result, shown.drop(columns="passed").head(n)
