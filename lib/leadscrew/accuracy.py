@@ -32,6 +32,7 @@ TRANSPORT_LENGTH = 300 * mm
 BAND_TOLERANCE = 1e-12
 
 
+@checks.guarded
 def accuracy_classes():
     """Lead-accuracy classes from ``data/lead_accuracy.csv`` as ``{(standard, grade): rows}``.
 
@@ -75,6 +76,7 @@ def standard_name(standard):
     return STANDARD_ALIASES.get(str(standard).strip().lower(), str(standard))
 
 
+@checks.guarded
 @functools.lru_cache(maxsize=None)
 def accuracy_table():
     """:func:`accuracy_classes` flattened to one row per band, as read-only arrays in SI.
@@ -159,6 +161,7 @@ def _grade_rows(grade, standard):
     return classes[matches[0]]
 
 
+@checks.guarded
 def lead_deviation(travel, grade, standard=None):
     r"""Permissible cumulative lead deviation of a lead-accuracy class over a travel [m].
 
@@ -209,6 +212,7 @@ def _thermal(expansion, delta_t, length):
     return expansion * delta_t * length
 
 
+@checks.guarded
 def thermal_growth(length, delta_t, expansion=None):
     r"""Thermal elongation of a screw, ΔL = α·ΔT·L [m].
 
@@ -240,6 +244,7 @@ def thermal_growth(length, delta_t, expansion=None):
     return _thermal(a, dT, L)
 
 
+@checks.guarded
 def elastic_deflection(axial_force, stiffness):
     """Elastic lost motion of an axis of axial stiffness k under a force, δ = F/k [m].
 
@@ -331,6 +336,7 @@ class ErrorBudget:
         return frame.to_html(float_format=lambda x: f"{x:.1f}")
 
 
+@checks.guarded
 def error_budget(travel, grade, *, standard=None, delta_t=0.0, expansion=None, axial_force=0.0,
                  stiffness=None, backlash=0.0, repeatability=0.0, points=51):
     r"""Positioning-error budget of a screw axis over its travel.

@@ -19,6 +19,7 @@ __all__ = ["load_positions", "flank_held", "preload_methods", "preload_limit",
 HELD = ("none", "negative", "positive")
 
 
+@checks.guarded
 def load_positions(commanded, backlash, held="none", start="positive"):
     r"""Where the load really is, for a sequence of commanded nut positions, with backlash.
 
@@ -97,6 +98,7 @@ def _effective_backlash(flank_sign, backlash):
     return where(absolute(flank_sign) > 0.5, 0.0, backlash)
 
 
+@checks.guarded
 def flank_held(axial_forces):
     """Whether a set of axial forces keeps the nut on one flank through the whole cycle.
 
@@ -113,6 +115,7 @@ def flank_held(axial_forces):
     return FLANKS[int(_flank_sign(F, np.ones_like(F))) + 1]
 
 
+@checks.guarded
 def preload_methods():
     """Ball-nut preload methods from ``data/preload_methods.csv`` with their preload limit (as
     a fraction of the dynamic rating) and notes."""
@@ -121,6 +124,7 @@ def preload_methods():
             for r in table("preload_methods")}
 
 
+@checks.guarded
 def preload_limit(dynamic_rating, method):
     """Largest recommended preload for a preload ``method`` [N] (HIWIN: 5 % of Ca for single
     nuts with oversized balls or offset lead, 10 % for double nuts).
@@ -146,6 +150,7 @@ PRELOAD_EFFICIENCIES = (0.9, 0.8)
 PRELOAD_TORQUE_COEFFICIENT = 1 / PRELOAD_EFFICIENCIES[0] - PRELOAD_EFFICIENCIES[1]
 
 
+@checks.guarded
 def preload_drag_torque(preload, lead, torque_coefficient=None, *,
                         efficiency=PRELOAD_EFFICIENCIES[0],
                         back_efficiency=PRELOAD_EFFICIENCIES[1]):
@@ -192,6 +197,7 @@ def _lost(preload):
     return 2 ** 1.5 * preload
 
 
+@checks.guarded
 def preload_lost_load(preload):
     r"""External axial load at which a double-nut preload is lost, 2^(3/2)·F_pr [N].
 

@@ -184,7 +184,7 @@ def parse_quantity(text, kind, name="value", source=None):
                         f"{next(iter(UNITS[kind]))}\" with a unit in {allowed}")
     if isinstance(text, (int, float)):
         if kind in ("hours", "angle"):
-            return float(text)
+            return _number(source, name, text)
         raise CaseError(source, name, text, f"needs a unit: write it as a string "
                         f"\"{text} {next(iter(UNITS[kind]))}\"; {what} units: {allowed}")
     if not isinstance(text, str):
@@ -438,9 +438,14 @@ def _number(source, path, value):
             if m and m.group(2).strip() == "%":
                 return float(m.group(1)) / 100
         raise CaseError(source, path, value, "must be a plain number (no unit)")
-    if not math.isfinite(value):
+    try:
+        x = float(value)
+    except OverflowError:                   # a whole number such as 10**400
+        raise CaseError(source, path, Shown("a whole number too large for a float"),
+                        "must be a finite number") from None
+    if not math.isfinite(x):
         raise CaseError(source, path, value, "must be a finite number")
-    return float(value)
+    return x
 
 
 def _convert(source, path, name, kind, value):

@@ -4,6 +4,7 @@ Each check accepts a Python number or a numpy array, returns it as a float or a 
 refuses NaN and infinity, so that no function of the package returns NaN silently.
 """
 
+import functools
 import math
 import numbers
 
@@ -11,7 +12,8 @@ import numpy as np
 
 from .errors import InputError, Shown, UnknownNameError
 
-__all__ = ["finite", "positive", "non_negative", "fraction", "at_least", "choice", "is_array"]
+__all__ = ["finite", "positive", "non_negative", "fraction", "at_least", "choice", "is_array",
+           "guarded"]
 
 
 def is_array(value):
@@ -21,12 +23,17 @@ def is_array(value):
 def _as_float(name, value, unit):
     if isinstance(value, bool) or isinstance(value, str) or value is None:
         raise InputError(name, value, "must be a number", unit="")
-    if isinstance(value, numbers.Real):
-        return float(value)
     try:
+        if isinstance(value, numbers.Real):
+            return float(value)
         arr = np.asarray(value, dtype=float)
+    except OverflowError:                   # an int such as 10**400
+        raise InputError(name, Shown("a whole number too large for a float"),
+                         "must be a finite number", unit="") from None
     except (TypeError, ValueError):
         raise InputError(name, value, "must be a number or an array of numbers") from None
+    if arr.ndim and arr.size == 0:
+        raise InputError(name, Shown("an empty array"), "must hold at least one number")
     return arr if arr.ndim else float(arr)
 
 
@@ -79,6 +86,41 @@ def fraction(name, value, low_open=True):
 
 def choice(name, value, choices):
     """``value`` if it is one of ``choices``; otherwise an error listing them."""
-    if value not in choices:
+    try:
+        known = bool(value in choices)
+    except (TypeError, ValueError):         # a list or an array where a name belongs
+        known = False
+    if not known:
         raise UnknownNameError(name, value, choices)
     return value
+
+
+def _all_finite(out):
+    if isinstance(out, (float, np.floating)):
+        return math.isfinite(out)
+    if isinstance(out, np.ndarray) and out.dtype.kind == "f":
+        return bool(np.isfinite(out).all())
+    if isinstance(out, (tuple, list)):
+        return all(_all_finite(x) for x in out)
+    return True
+
+
+def guarded(func):
+    """Make a public function's promise hold at the edges of the number range: inputs that
+    pass their own checks but overflow or underflow the arithmetic (a 1e308 m diameter, a
+    1e-308 m length) raise :class:`InputError` naming the inputs, never OverflowError,
+    ZeroDivisionError or a silent inf or nan."""
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        try:
+            with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+                out = func(*args, **kwargs)
+        except (OverflowError, ZeroDivisionError):
+            out = math.nan
+        if not _all_finite(out):
+            given = [repr(a) for a in args] + [f"{k}={v!r}" for k, v in kwargs.items()]
+            raise InputError(func.__name__, Shown("(" + ", ".join(given)[:200] + ")"),
+                             "gives a result too large or too small for a number: use inputs "
+                             "of a physical size")
+        return out
+    return wrapper

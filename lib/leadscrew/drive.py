@@ -40,6 +40,7 @@ def _load_inertia(mass, lead):
     return mass * (lead / (2 * pi)) ** 2
 
 
+@checks.guarded
 def load_inertia(mass, lead):
     r"""Inertia of a linearly moving mass reflected to the screw, J = m·(l/2π)² [kg·m²].
 
@@ -60,6 +61,7 @@ def _screw_inertia(density, diameter, length):
     return pi * density * diameter**4 * length / 32
 
 
+@checks.guarded
 def screw_inertia(diameter, length, density=None):
     r"""Inertia of a screw shaft as a solid cylinder, J = π·ρ·d⁴·L/32 [kg·m²].
 
@@ -211,6 +213,7 @@ class DriveResult:
                             index=pd.Index(self.names, name="phase"))
 
 
+@checks.guarded
 def drive_torques(phase_table, axis, lead, efficiency, motor, *, screw_inertia=0.0,
                   preload_torque=0.0, bearing_torque=0.0, back_efficiency=None,
                   model="physical"):

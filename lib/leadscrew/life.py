@@ -63,6 +63,7 @@ def _required_rating(equivalent_load, revolutions, load_factor, a1):
     return load_factor * equivalent_load * (revolutions / (a1 * 1e6)) ** (1 / 3)
 
 
+@checks.guarded
 def equivalent_load(forces, distances, method="per-direction"):
     r"""Equivalent (cube-mean) axial load of a cycle for life [N].
 
@@ -101,6 +102,7 @@ def equivalent_load(forces, distances, method="per-direction"):
         raise InputError("distances", f"{l.size} values", f"must match forces ({F.size} values)")
     if l.sum() <= 0:
         raise InputError("distances", 0.0, "must add up to more than 0")
+    checks.choice("method", method, EQUIVALENT_LOAD_METHODS)
     if method == "all-phase":
         return float(_equivalent_all_phase(F, l))
     if method == "per-direction":
@@ -108,6 +110,7 @@ def equivalent_load(forces, distances, method="per-direction"):
     raise UnknownNameError("method", method, EQUIVALENT_LOAD_METHODS)
 
 
+@checks.guarded
 def mean_speed(speeds, times):
     """Time-weighted mean of |screw speed| over a cycle, dwell included [rad/s]."""
     w = np.abs(np.atleast_1d(checks.finite("speeds", speeds, "rad/s")))
@@ -115,12 +118,14 @@ def mean_speed(speeds, times):
     return float(_time_mean(w, t))
 
 
+@checks.guarded
 def load_factors():
     """Load factors fw by service condition (``data/load_factors.csv``)."""
     return {r["condition"]: (float(r["fw_min"]), float(r["fw_max"]), r["source"])
             for r in table("load_factors")}
 
 
+@checks.guarded
 def reliability_factor(reliability=0.90):
     """Life adjustment factor a1 for a reliability (HIWIN: 90 % 1.00 ... 99 % 0.21).
 
@@ -140,6 +145,7 @@ def _life(dynamic_rating, load_factor, equivalent_load, a1):
     return a1 * (dynamic_rating / (load_factor * equivalent_load)) ** 3 * 1e6
 
 
+@checks.guarded
 def life_revolutions(dynamic_rating, equivalent_load, load_factor=1.2, reliability=0.90):
     r"""Rating life of a ball screw in revolutions.
 
@@ -175,6 +181,7 @@ def life_revolutions(dynamic_rating, equivalent_load, load_factor=1.2, reliabili
     return _life(Ca, fw, Fm, reliability_factor(reliability))
 
 
+@checks.guarded
 def life_hours(revolutions, mean_screw_speed):
     """Life in hours of operation, L_h = L / (3600·n_mean) with n in rev/s [h].
 
@@ -187,12 +194,14 @@ def life_hours(revolutions, mean_screw_speed):
     return _life_hours(L, w)
 
 
+@checks.guarded
 def life_distance(revolutions, lead):
     """Life as distance travelled, L·l [m]."""
     return _life_distance(checks.positive("revolutions", revolutions),
                           checks.positive("lead", lead, "m"))
 
 
+@checks.guarded
 def required_dynamic_rating(equivalent_load, revolutions, load_factor=1.2, reliability=0.90):
     r"""Dynamic rating a target life needs, Ca = fw·Fm·(L/(a1·10⁶))^(1/3) [N].
 
@@ -205,6 +214,7 @@ def required_dynamic_rating(equivalent_load, revolutions, load_factor=1.2, relia
     return _required_rating(Fm, L, fw, reliability_factor(reliability))
 
 
+@checks.guarded
 def combined_life(life_one_way, life_other_way):
     r"""Life of a single nut loaded in both directions (HIWIN).
 

@@ -20,6 +20,7 @@ def _per_degree(lead):
     return lead / 360
 
 
+@checks.guarded
 def travel_per_degree(lead):
     r"""Linear travel for one degree of screw rotation, l/360 [m/deg].
 
@@ -54,6 +55,7 @@ def _drive(counts_per_rev, microsteps, gear_ratio):
             checks.positive("gear_ratio", gear_ratio))
 
 
+@checks.guarded
 def linear_resolution(lead, counts_per_rev, microsteps=1, gear_ratio=1.0):
     r"""Smallest commanded linear increment of a screw drive [m].
 
@@ -93,6 +95,7 @@ def linear_resolution(lead, counts_per_rev, microsteps=1, gear_ratio=1.0):
     return _resolution(l, *_drive(counts_per_rev, microsteps, gear_ratio))
 
 
+@checks.guarded
 def max_lead_for_resolution(resolution, counts_per_rev, microsteps=1, gear_ratio=1.0):
     r"""Largest lead that still meets a required linear resolution, l = Δx·n·m·i [m].
 
@@ -124,6 +127,7 @@ class LeadTradeoff:
                              "max force [N]": self.max_force, "resolution [m]": self.resolution})
 
 
+@checks.guarded
 def lead_tradeoff(lead, motor_speed, motor_torque, efficiency, counts_per_rev, microsteps=1,
                   gear_ratio=1.0):
     r"""What a longer lead gains in speed it loses in force and resolution.
@@ -170,6 +174,7 @@ def _windup(torque, length, diameter, shear_modulus):
     return 32 * torque * length / (shear_modulus * pi * diameter**4)
 
 
+@checks.guarded
 def torsional_windup(torque, length, root_diameter, shear_modulus=None):
     r"""Twist of a screw shaft under its drive torque, θ = T·L/(G·J), J = π·d⁴/32 [rad].
 
@@ -209,6 +214,7 @@ def _windup_motion(torque, length, diameter, shear_modulus, lead):
     return _windup.kernel(torque, length, diameter, shear_modulus) * lead / (2 * pi)
 
 
+@checks.guarded
 def windup_lost_motion(torque, length, root_diameter, lead, shear_modulus=None):
     r"""Linear lost motion from shaft wind-up, Δx = θ·l/(2π) [m].
 

@@ -15,7 +15,7 @@ Cross-field rules (a root diameter below the nominal diameter, a ramp that fits 
 stay with the class that owns them.
 
     >>> field_of("profile", "stroke").allowed()
-    'must be a finite number > 0 and <= 30'
+    'must be a finite number >= 1e-06 and <= 30'
     >>> validate("axis", {"mass": -80.0})
     Traceback (most recent call last):
     ...
@@ -34,6 +34,9 @@ __all__ = ["Field", "FIELDS", "GROUPS", "fields_of", "field_of", "validate", "ch
 #: the longest length any input may have [m]: no lead screw or ball screw is made longer
 #: (catalogue ball screws end near 10-15 m); a longer value is a typing error
 MAX_LENGTH = 30.0
+
+#: the shortest length a positive length input may have [m]: 1 µm
+MIN_LENGTH = 1e-6
 
 #: unit symbols of SI for the messages
 _SI_UNIT = {"length": "m", "small_length": "m", "mass": "kg", "force": "N", "time": "s",
@@ -132,8 +135,10 @@ def _f(group, name, kind, text, rule="positive", high=None, optional=False, choi
                             "text": (None, False, False), "bool": (None, False, False)}[rule]
     if rule in ("fraction", "fraction0"):
         high = 1.0 if high is None else high
-    if high is None and kind in ("length",):
-        high = MAX_LENGTH
+    if kind == "length":
+        high = MAX_LENGTH if high is None else high
+        if rule == "positive":              # a length of 1e-300 m is a typing error too
+            low, low_open = MIN_LENGTH, False
     return Field(group, name, "text" if rule == "text" else "bool" if rule == "bool" else kind,
                  text, optional, low, high, low_open, whole, choices)
 

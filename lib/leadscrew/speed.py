@@ -39,6 +39,7 @@ def _screw_speed(linear_speed, lead):
     return 2 * pi * linear_speed / lead
 
 
+@checks.guarded
 def screw_speed(linear_speed, lead):
     r"""Screw angular speed for a linear speed, ω = 2π·v/l [rad/s].
 
@@ -68,6 +69,7 @@ def screw_speed(linear_speed, lead):
     return _screw_speed(v, l)
 
 
+@checks.guarded
 def linear_speed(screw_speed, lead):
     """Linear speed for a screw speed, v = ω·l/(2π) [m/s]; inverse of :func:`screw_speed`.
 
@@ -92,6 +94,7 @@ def _beam_constant(modulus, density):
     return pi**2 / 4 * sqrt(modulus / density)
 
 
+@checks.guarded
 def critical_speed_article(root_diameter, length, supports="fixed-supported", *,
                            convention=DEFAULT_CONVENTION):
     r"""First critical (whirl) speed of a steel screw in the article's form.
@@ -139,6 +142,7 @@ def critical_speed_article(root_diameter, length, supports="fixed-supported", *,
     return _whirl(ARTICLE_SPEED_CONSTANT, Fc, d, L)
 
 
+@checks.guarded
 def critical_speed_beam(root_diameter, length, supports="fixed-supported", *, modulus=None,
                         density=None, convention="euler"):
     r"""First critical speed of a screw from beam theory with its modulus and density.
@@ -187,6 +191,7 @@ def critical_speed_beam(root_diameter, length, supports="fixed-supported", *, mo
     return _whirl(_beam_constant(E, rho), Fc, d, L)
 
 
+@checks.guarded
 def critical_speed_constant(modulus, density):
     r"""The constant K = (π²/4)·√(E/ρ) of the article's critical-speed form [(rad/s)·m].
 
@@ -201,6 +206,7 @@ def critical_speed_constant(modulus, density):
     return _beam_constant(E, rho)
 
 
+@checks.guarded
 def modulus_from_speed_constant(constant=ARTICLE_SPEED_CONSTANT, density=None):
     r"""The modulus E = ρ·(4K/π²)² that a critical-speed constant K implies [Pa].
 
@@ -230,6 +236,7 @@ def _allowable(critical, margin):
     return margin * critical
 
 
+@checks.guarded
 def allowable_speed(critical_speed, margin=SPEED_MARGIN):
     """Highest operating speed for a critical speed, margin·N_c [rad/s] (the 80 % rule).
 
@@ -248,6 +255,7 @@ def _dn(dn_limit, ball_center_diameter):
     return dn_limit / (ball_center_diameter / 0.001) * (2 * pi / 60)
 
 
+@checks.guarded
 def dn_speed_limit(ball_center_diameter, dn_limit=DN_LIMIT):
     r"""Speed limit of a ball nut from its DN value, n = DN / D [rad/s].
 
@@ -287,6 +295,7 @@ def _permissible(critical, margin, dn_speed):
     return minimum(margin * critical, dn_speed)
 
 
+@checks.guarded
 def permissible_speed(critical_speed, dn_speed=None, margin=SPEED_MARGIN):
     """Permissible screw speed: the lower of margin·N_c and the DN limit [rad/s].
 
@@ -309,6 +318,7 @@ def _loaded_whirl(critical, axial_force, buckling_load):
     return critical * sqrt(1 - axial_force / buckling_load)
 
 
+@checks.guarded
 def critical_speed_under_axial_load(critical_speed, axial_force, buckling_load):
     r"""Critical speed shifted by an axial force (the reader's question).
 

@@ -18,6 +18,7 @@ def _shaft(modulus, root_diameter, length):
     return pi * root_diameter**2 * modulus / (4 * length)
 
 
+@checks.guarded
 def shaft_stiffness(root_diameter, nut_distance, supports="fixed-supported", span=None,
                     modulus=None):
     r"""Axial stiffness of the screw shaft between the fixed bearing and the nut.
@@ -72,6 +73,7 @@ def _in_series(k1, k2):
     return 1 / (1 / k1 + 1 / k2)
 
 
+@checks.guarded
 def series_stiffness(*stiffnesses):
     r"""Stiffness of springs in series, 1/k = Σ 1/k_i [N/m]; ``None`` entries are skipped.
 
@@ -87,6 +89,7 @@ def series_stiffness(*stiffnesses):
     return functools.reduce(_in_series, parts)
 
 
+@checks.guarded
 def axial_lost_motion(force, stiffness):
     """Elastic axial displacement of the nut under a force, δ = F/k [m] (HIWIN)."""
     return checks.finite("force", force, "N") / checks.positive("stiffness", stiffness, "N/m")

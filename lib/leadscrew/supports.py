@@ -26,6 +26,7 @@ comparable with a source when computed with that source's convention.
 import functools
 import re
 
+from . import checks
 from .data import table
 from .errors import InputError, UnknownNameError
 from .formula import both, formula, where
@@ -81,9 +82,7 @@ def conventions(kind=None):
 
 
 def _kind_column(kind):
-    if kind not in _KINDS:
-        raise UnknownNameError("kind", kind, _KINDS)
-    return _KINDS[kind]
+    return _KINDS[checks.choice("kind", kind, tuple(_KINDS))]
 
 
 def end_fixity_factor(supports, kind, convention=DEFAULT_CONVENTION):
@@ -98,8 +97,7 @@ def end_fixity_factor(supports, kind, convention=DEFAULT_CONVENTION):
     case = end_supports(supports)
     column = _kind_column(kind)
     reg = _registry()
-    if convention not in reg:
-        raise UnknownNameError("convention", convention, conventions(kind))
+    checks.choice("convention", convention, conventions(kind))
     row = reg[convention].get(case)
     if row is None or not row[column]:
         have = [c for c in SUPPORT_CASES if c in reg[convention] and reg[convention][c][column]]

@@ -51,6 +51,7 @@ def _find(rows, designation, key):
     raise UnknownNameError("designation", designation, [r[key] for r in rows])
 
 
+@checks.guarded
 def acme_thread(designation, starts=1):
     """Geometry of an ASME B1.5 general-purpose Acme thread, e.g. '1-5' or '3/4-6'.
 
@@ -69,6 +70,7 @@ def acme_thread(designation, starts=1):
                           ACME_HALF_ANGLE, r["source"])
 
 
+@checks.guarded
 def trapezoidal_thread(designation, starts=1):
     """Geometry of an ISO 2904 trapezoidal thread, e.g. 'Tr20x4'.
 
@@ -83,12 +85,14 @@ def trapezoidal_thread(designation, starts=1):
                           float(r["pitch_mm"]) * mm, n, TRAPEZOIDAL_HALF_ANGLE, r["source"])
 
 
+@checks.guarded
 def thread_designations(kind="acme"):
     """Designations listed for 'acme' or 'trapezoidal'."""
     checks.choice("kind", kind, ("acme", "trapezoidal"))
     return tuple(r["designation"] for r in table(f"{kind}_threads"))
 
 
+@checks.guarded
 def lead_angle(lead, mean_diameter):
     """Lead (helix) angle at the mean diameter, λ = atan(l / (π·d_m)) [rad].
 
@@ -126,6 +130,7 @@ def _lower(force, lead, mean_diameter, friction, half_angle_cos, collar_friction
             + force * collar_friction * collar_diameter / 2)
 
 
+@checks.guarded
 def raise_torque(force, lead, mean_diameter, friction, half_angle=ACME_HALF_ANGLE, *,
                  collar_friction=0.0, collar_diameter=0.0):
     r"""Torque to drive a power screw against its load ("raising").
@@ -163,6 +168,7 @@ def raise_torque(force, lead, mean_diameter, friction, half_angle=ACME_HALF_ANGL
     return _raise(F, l, dm, f, np.cos(a), fc, dc)
 
 
+@checks.guarded
 def lower_torque(force, lead, mean_diameter, friction, half_angle=ACME_HALF_ANGLE, *,
                  collar_friction=0.0, collar_diameter=0.0):
     r"""Torque to lower the load (drive with it); negative when the screw back-drives.
@@ -198,6 +204,7 @@ def _ball_backward(lead, ball_center_diameter, friction):
     return (1 - friction / t) / (1 + friction * t)
 
 
+@checks.guarded
 def thread_efficiency(lead, mean_diameter, friction, half_angle=ACME_HALF_ANGLE, *,
                       collar_friction=0.0, collar_diameter=0.0):
     r"""Forward efficiency of a power screw, e = F·l / (2π·T_R) [-].
@@ -231,6 +238,7 @@ def _back_from_forward(forward):
     return 2 - 1 / forward
 
 
+@checks.guarded
 def self_locking(lead, mean_diameter, friction, half_angle=ACME_HALF_ANGLE):
     r"""Whether the thread holds its load without a brake: π·f·d_m·secα > l (Shigley eq. 8-2
     with the thread angle); collar friction, which also resists, is left out (conservative).
@@ -241,13 +249,16 @@ def self_locking(lead, mean_diameter, friction, half_angle=ACME_HALF_ANGLE):
     l = checks.positive("lead", lead, "m")
     dm = checks.positive("mean_diameter", mean_diameter, "m")
     f = checks.non_negative("friction", friction)
-    return bool(_locks(l, dm, f, math.cos(half_angle)))
+    a = checks._check("half_angle", half_angle, lambda x: (x >= 0) & (x < math.pi / 2),
+                      "must lie in [0, π/2) rad", "rad")
+    return bool(_locks(l, dm, f, math.cos(a)))
 
 
 #: rolling friction coefficient of a ball screw when none is given (THK: 0.003-0.01)
 BALL_FRICTION = 0.005
 
 
+@checks.guarded
 def ball_screw_efficiency(lead, ball_center_diameter, friction=BALL_FRICTION):
     r"""Forward and backward efficiency of a ball screw from its lead angle.
 
@@ -287,6 +298,7 @@ def _holding(weight, lead, back_efficiency, safety_factor):
     return safety_factor * weight * lead * maximum(back_efficiency, 0.0) / (2 * pi)
 
 
+@checks.guarded
 def holding_torque(weight, lead, back_efficiency, safety_factor=1.0):
     r"""Torque a brake must hold against a vertical load that back-drives the screw.
 

@@ -54,6 +54,7 @@ def _span(root_diameter, length):
     return d, L
 
 
+@checks.guarded
 def buckling_load_article(root_diameter, length, supports="fixed-supported", *,
                           convention=DEFAULT_CONVENTION, safety_factor=1.0):
     r"""Column buckling load of a screw in the article's form.
@@ -105,6 +106,7 @@ def buckling_load_article(root_diameter, length, supports="fixed-supported", *,
     return permissible_column_load(ARTICLE_BUCKLING_CONSTANT, Fc, d, L, S)
 
 
+@checks.guarded
 def buckling_load_euler(root_diameter, length, supports="fixed-supported", *, modulus=None,
                         convention="euler", safety_factor=1.0):
     r"""Column buckling load of a screw from Euler's formula with the modulus.
@@ -160,6 +162,7 @@ def buckling_load_euler(root_diameter, length, supports="fixed-supported", *, mo
     return permissible_column_load(euler_constant(E), Fc, d, L, S)
 
 
+@checks.guarded
 def buckling_constant(modulus):
     r"""The constant K = π³E/64 of the article's buckling form for a modulus E [Pa] -> [Pa].
 
@@ -172,6 +175,7 @@ def buckling_constant(modulus):
     return euler_constant(checks.positive("modulus", modulus, "Pa"))
 
 
+@checks.guarded
 def modulus_from_buckling_constant(constant=ARTICLE_BUCKLING_CONSTANT):
     r"""The modulus E = 64K/π³ that a buckling constant K [Pa] implies [Pa].
 
@@ -186,6 +190,7 @@ def modulus_from_buckling_constant(constant=ARTICLE_BUCKLING_CONSTANT):
     return 64 * checks.positive("constant", constant, "Pa") / pi**3
 
 
+@checks.guarded
 def second_moment_of_area(diameter):
     """I = π·d⁴/64 of a round section of diameter d [m] -> [m⁴] (Shigley, table A-18)."""
     d = checks.positive("diameter", diameter, "m")
@@ -201,6 +206,7 @@ def _root_load(allowable_stress, root_diameter):
 ALLOWABLE_ROOT_STRESS = 147e6
 
 
+@checks.guarded
 def root_section_load(root_diameter, allowable_stress=ALLOWABLE_ROOT_STRESS):
     r"""Permissible tensile or compressive load of the root section.
 
@@ -240,6 +246,7 @@ def _torque(force, lead, efficiency):
     return force * lead / (2 * pi * efficiency)
 
 
+@checks.guarded
 def drive_torque(thrust, lead, efficiency):
     r"""Input torque that drives a screw against an axial thrust.
 
@@ -287,6 +294,7 @@ def drive_torque(thrust, lead, efficiency):
     return _torque(F, l, eta)
 
 
+@checks.guarded
 def drive_torque_article_text(thrust, lead, efficiency):
     r"""The article's drive-torque formula as printed, T = F·l/(2η) [N·m]: **an erratum**.
 
@@ -301,6 +309,7 @@ def drive_torque_article_text(thrust, lead, efficiency):
     return drive_torque(thrust, lead, efficiency) * pi
 
 
+@checks.guarded
 def thrust_from_torque(torque, lead, efficiency):
     r"""Axial force a screw delivers for an input torque, F = 2π·η·T/l [N].
 
@@ -348,6 +357,7 @@ class TorqueBudget:
         return self.to_frame().to_html(float_format=lambda x: f"{x:.4g}")
 
 
+@checks.guarded
 def torque_budget(thrust, lead, efficiency, *, friction_force=0.0, gravity_force=0.0,
                   preload_torque=0.0, bearing_torque=0.0, breakaway_torque=0.0):
     r"""Drive torque with the terms the article says to add, each kept apart.
@@ -403,6 +413,7 @@ def torque_budget(thrust, lead, efficiency, *, friction_force=0.0, gravity_force
     return TorqueBudget(parts, checks.non_negative("breakaway_torque", breakaway_torque, "N·m"))
 
 
+@checks.guarded
 def nut_materials():
     """Acme nut materials with their operating-load rating on the article's reference screw.
 
@@ -413,6 +424,7 @@ def nut_materials():
                             "source": r["source"]} for r in table("nut_materials")}
 
 
+@checks.guarded
 def acme_nut_rating(nut_material):
     """Operating-load rating [N] of an Acme nut of ``nut_material`` on the article's 1-in,
     0.125-in-lead reference screw (resin 625 lb, bronze 1,250 lb).
@@ -422,8 +434,7 @@ def acme_nut_rating(nut_material):
     1250
     """
     known = nut_materials()
-    if nut_material not in known:
-        raise UnknownNameError("nut_material", nut_material, known)
+    checks.choice("nut_material", nut_material, known)
     return known[nut_material]["rating"]
 
 
@@ -432,6 +443,7 @@ def _static_safety(static_rating, peak_force):
     return static_rating / absolute(peak_force)
 
 
+@checks.guarded
 def static_safety_factor(static_rating, peak_force):
     r"""Static safety factor of a ball nut, fs = C0a / Fa,max [-].
 

@@ -188,5 +188,5 @@ def unit_system(name):
     key = aliases.get(str(name).lower(), name)
     try:
         return UNIT_SYSTEMS[key]
-    except KeyError:
+    except (KeyError, TypeError):           # TypeError: a list or an array as the name
         raise UnknownNameError("unit_system", name, UNIT_SYSTEMS) from None
