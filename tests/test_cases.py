@@ -389,3 +389,19 @@ def test_a_thread_turns_on_its_pitch_diameter():
                                                abs=0.00005 * inch)       # tables: 4 places
     tr = catalogue_screw("Tr24x5", 1.0)
     assert tr.mean_diameter == pytest.approx((24 - 5 / 2) * mm, rel=1e-12)
+
+
+def test_a_case_path_that_is_no_case_file_is_refused_without_reading_it(tmp_path):
+    """A folder, a FIFO (reading would hang), /dev/zero (reading never ends), a huge file."""
+    import os
+    from leadscrew.cases import MAX_CASE_BYTES, CaseError
+    fifo = tmp_path / "pipe.toml"
+    os.mkfifo(fifo)
+    big = tmp_path / "big.toml"
+    big.write_bytes(b"#" * (MAX_CASE_BYTES + 1))
+    for path, why in ((tmp_path, "not a regular file"), (fifo, "not a regular file"),
+                      ("/dev/zero", "not a regular file"), (tmp_path / "none.toml",
+                                                            "a missing file"),
+                      (big, "bytes")):
+        with pytest.raises(CaseError, match=why):
+            load_case(path)

@@ -181,8 +181,7 @@ def test_broken_pipe_folder_and_unwritable_targets_give_one_line_not_a_traceback
     case = str(CASES / "teaching.toml")
     p = subprocess.Popen([sys.executable, "-m", "leadscrew", "select", case, "--all"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    p.stdout.readline()
-    p.stdout.close()                                   # the reader goes away
+    p.stdout.close()                     # the reader goes away before the first line is written
     err = p.stderr.read().decode()
     assert p.wait(60) != 0 and "Traceback" not in err
     folder = tmp_path / "book.xlsx"

@@ -684,6 +684,10 @@ def loads_case(text, source="<string>"):
                 machine=machine, source=source)
 
 
+#: the largest case file read [bytes]: a real case is a few kB
+MAX_CASE_BYTES = 1_000_000
+
+
 def load_case(path):
     """Load and validate a case file.
 
@@ -703,13 +707,17 @@ def load_case(path):
     """
     p = Path(path)
     try:
+        if not p.is_file():          # a folder, a FIFO (would hang), /dev/zero (never ends)
+            what = "a missing file" if not p.exists() else "not a regular file"
+            raise CaseError(str(p), "file", Shown(what), "must be an existing case file "
+                            "(.toml)")
+        if p.stat().st_size > MAX_CASE_BYTES:
+            raise CaseError(str(p), "file", Shown(f"{p.stat().st_size:,} bytes"),
+                            f"must be a case file of at most {MAX_CASE_BYTES:,} bytes")
         text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise CaseError(str(p), "file", Shown("a missing file"), "must be an existing case "
-                        "file (.toml)") from None
-    except (IsADirectoryError, UnicodeDecodeError) as e:
-        raise CaseError(str(p), "file", Shown(type(e).__name__), "must be a UTF-8 TOML "
-                        "case file") from None
+    except (UnicodeDecodeError, PermissionError, OSError) as e:
+        raise CaseError(str(p), "file", Shown(type(e).__name__), "must be a readable UTF-8 "
+                        "TOML case file") from None
     return loads_case(text, source=p.name)
 
 
