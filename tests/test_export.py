@@ -122,7 +122,7 @@ def purchase_list(ws):
     out = {"axis": [c.value for c in ws[5][2:]]}
     for row in ws.iter_rows(min_row=6):
         if row[0].value and ws.cell(row[0].row, 3).value is not None:
-            out[row[0].value] = [c.value for c in row[2:]]
+            out[str(row[0].value).split("\n")[0]] = [c.value for c in row[2:]]
     return out
 
 
@@ -227,7 +227,7 @@ def test_machine_workbook_names_and_formulas(tmp_path):
         assert f"{ax}_peak_force" in wb.defined_names
         assert f"{ax}_screw_lead" in wb.defined_names
     assert "peak_force" not in wb.defined_names
-    assert purchase_list(wb["Purchasing"])["axis"] == ["X", "Y", "Z"]
+    assert purchase_list(wb["Purchasing"])["axis"] == ["axis X", "axis Y", "axis Z"]
     rec = load_workbook(recalc(tmp_path, path)[0], data_only=True)
     compare(rec, reports_of(axes_of(c)), prefix=lambda n: f"{n}_")
     bought = purchase_list(rec["Purchasing"])
@@ -330,11 +330,12 @@ def test_candidates_and_purchasing(tmp_path):
     assert "=EVIL()" in values and 50.0 in values
     p = wb["Purchasing"]
     bought = purchase_list(p)
-    for h in ("designation", "lead", "end machining", "required Ca", "required C0a",
-              "quantity per machine"):
+    for h in ("designation", "lead", "drive-end journal", "far-end journal", "required Ca",
+              "required C0a", "quantity per machine"):
         assert h in bought
-    assert bought["quantity per machine"] == [c.quantity]
-    assert c.name in p["A2"].value and f"revision {c.revision}" in p["A2"].value
+    # the case's name, revision and quantity come from the case block (read back by read_case)
+    assert "case_meta" in bought["quantity per machine"][0]
+    assert '"revision",case_meta' in p["A2"].value
     # one column per axis: it prints one page wide, portrait
     assert p.max_column == 3 and p.page_setup.orientation == "portrait"
 
@@ -633,3 +634,210 @@ def test_a_zero_limit_and_a_zero_margin_agree_everywhere(tmp_path):
     wb = load_workbook(recalc(tmp_path, path)[0], data_only=True)
     compare(wb, {"main": rep})
     assert governing_rows(wb) == [rep.governing.name]
+
+
+# --- the Purchasing sheet: a request for quotation --------------------------------------------
+#: every field a ball-screw RFQ needs, in every workbook with a ball screw
+RFQ_FIELDS = (
+    "sizing status", "governing check", "least margin", "maker", "designation", "screw type",
+    "nominal size (catalogue)", "shaft outer diameter", "lead", "starts", "hand of thread",
+    "thread length", "overall length", "material", "heat treatment", "surface",
+    "rating basis", "catalogue Ca", "required Ca", "catalogue C0a", "required C0a",
+    "catalogue entry", "nut type", "flange shape and orientation", "wipers / seals",
+    "preload class", "preload", "preload / Ca", "preload torque", "backlash of the nut",
+    "allowed backlash", "accuracy class", "ep over the stroke", "v300",
+    "required positioning accuracy", "drive-end journal", "far-end journal", "end drawing no.",
+    "bearing arrangement", "support units", "end supports (buckling / speed)",
+    "peak axial load", "mean axial load", "peak screw speed", "mean screw speed",
+    "peak linear speed", "stroke", "required life", "rating life", "orientation",
+    "self-locking", "brake", "holding torque", "lubricant", "relubrication interval",
+    "quantity per machine", "spares", "required date", "RFQ number", "buyer contact",
+    "engineering approval")
+#: what a lead-screw (Acme, trapezoidal) supplier needs instead of the ball-nut ratings
+THREAD_FIELDS = ("nut load rating", "nut material", "thread form and class")
+BALL_ONLY = ("catalogue Ca", "required Ca", "catalogue C0a", "required C0a", "preload class",
+             "preload", "preload / Ca", "preload torque", "rating life")
+#: Purchasing fields that follow an input or a computed quantity: (field, a defined name the
+#: formula must reference, without the axis prefix)
+LIVE = (("designation", "screw_designation"), ("screw type", "screw_kind"),
+        ("maker", "rfq_catalogue_row"), ("nominal size (catalogue)", "rfq_catalogue_row"),
+        ("shaft outer diameter", "screw_nominal_diameter"), ("lead", "screw_lead"),
+        ("starts", "screw_starts"), ("overall length", "screw_length"),
+        ("material", "screw_material"), ("catalogue Ca", "screw_dynamic_rating"),
+        ("catalogue C0a", "screw_static_rating"), ("required Ca", "required_dynamic_rating"),
+        ("required C0a", "required_static_rating"), ("preload class", "screw_preload_method"),
+        ("preload", "screw_preload"), ("preload torque", "preload_torque"),
+        ("backlash of the nut", "screw_backlash"), ("allowed backlash", "req_backlash"),
+        ("accuracy class", "screw_accuracy_grade"), ("ep over the stroke", "profile_stroke"),
+        ("v300", "screw_accuracy_grade"), ("required positioning accuracy", "req_accuracy"),
+        ("drive-end journal", "inst_speed_supports"), ("far-end journal", "inst_speed_supports"),
+        ("bearing arrangement", "inst_speed_supports"),
+        ("end supports (buckling / speed)", "inst_buckling_supports"),
+        ("peak axial load", "peak_force"), ("mean axial load", ("equivalent_load", "rms_force")),
+        ("peak screw speed", "max_screw_speed"), ("mean screw speed", ("mean_screw_speed", "phase_w")),
+        ("peak linear speed", "move_peak_speed"), ("stroke", "profile_stroke"),
+        ("required life", "req_life_hours"), ("rating life", "life_hours"),
+        ("orientation", "axis_orientation"), ("self-locking", "back_efficiency"),
+        ("brake", "axis_orientation"), ("sizing status", "passed"),
+        ("governing check", "governing"), ("nut material", "screw_nut_material"),
+        ("thread form and class", "screw_kind"), ("nut load rating", "screw_nut_rating"))
+BUYER = ("hand of thread", "thread length", "heat treatment", "surface",
+         "flange shape and orientation", "wipers / seals", "end drawing no.", "support units",
+         "lubricant", "relubrication interval", "spares", "required date", "RFQ number",
+         "buyer contact", "engineering approval")
+
+
+def purchase_rows(ws):
+    """{field: row} of the Purchasing sheet (the field's name is the first line of column A)."""
+    return {str(r[0].value).split("\n")[0]: r[0].row for r in ws.iter_rows(min_row=6)
+            if r[0].value}
+
+
+def test_purchasing_is_a_request_for_quotation_of_live_formulas(tmp_path):
+    """Every RFQ field is there; what comes from an input or a computed quantity is a formula
+    of that input's or quantity's defined name (no fixed text that goes stale); the fields
+    nobody knows yet are yellow blanks; an Acme screw gets a lead-screw supplier's fields."""
+    for name in ("machine_xyz", "vertical_axis", "article_acme"):
+        c = case(name)
+        wb = load_workbook(export_case(c, tmp_path / f"{name}.xlsx"))
+        ws = wb["Purchasing"]
+        rows = purchase_rows(ws)
+        ball = all(a.screw.kind == "ball" for a in c.axes.values())
+        wanted = RFQ_FIELDS if ball else tuple(f for f in RFQ_FIELDS if f not in BALL_ONLY)
+        if all(a.axis.orientation == "horizontal" for a in c.axes.values()):
+            wanted = tuple(f for f in wanted if f != "holding torque")   # the brake row says so
+        missing = [f for f in wanted if f not in rows]
+        assert not missing, (name, missing)
+        if ball:
+            assert not set(THREAD_FIELDS) & set(rows) - {"nut material"}, name
+        else:
+            assert set(THREAD_FIELDS) <= set(rows) and not set(BALL_ONLY) & set(rows), name
+        for j, (title, a) in enumerate(c.axes.items()):
+            pre = f"{title}_" if c.machine else ""
+            col = 3 + j
+            for fld, ref in LIVE:
+                if fld not in rows:
+                    continue
+                cell = ws.cell(rows[fld], col)
+                refs = [r for r in ((ref,) if isinstance(ref, str) else ref)
+                        if pre + r in wb.defined_names]
+                if not refs:
+                    # a quantity this axis does not have (no life asked, a thread nut)
+                    assert cell.data_type == "s" or "n/a" in str(cell.value), (name, fld)
+                    continue
+                assert cell.data_type == "f", (name, title, fld, cell.value)
+                assert pre + refs[0] in cell.value, (name, title, fld, cell.value)
+            for fld in BUYER:
+                cell = ws.cell(rows[fld], col if fld not in ("RFQ number", "buyer contact",
+                                                             "engineering approval") else 3)
+                assert cell.value in (None, ""), (name, fld, cell.value)
+                assert cell.fill.fgColor.rgb.endswith("FFF9C4"), (name, fld)
+        # the units follow the Inputs' unit system (a formula of it, not fixed text)
+        unit = ws.cell(rows["lead"], 2).value
+        assert unit.startswith("=") and "units" in unit
+        assert ws["A4"].value.startswith("=") and "passed" in ws["A4"].value
+        assert "RFQ catalogue" in wb.sheetnames and wb["RFQ catalogue"].sheet_state == "hidden"
+
+
+def _purchase_after(tmp_path, path, engine):
+    book = recalc(tmp_path, path)[0] if engine == "libreoffice" else recalc_gnumeric(tmp_path,
+                                                                                      path)
+    wb = load_workbook(book, data_only=True)
+    return wb, purchase_list(wb["Purchasing"])
+
+
+@pytest.mark.slow
+def test_purchasing_follows_edited_inputs_in_both_engines(tmp_path):
+    """Edit the designation, the preload and the length on the Inputs sheet: after a
+    recalculation in LibreOffice and in Gnumeric the RFQ shows the new order code, its maker
+    and catalogue size, the new preload and its drag torque (the library's), the new length,
+    and says the ratings of the Inputs are not those the catalogue lists for the new code."""
+    c = case("vertical_axis")
+    a = c.axis()
+    wb = load_workbook(export_case(c, tmp_path / "v.xlsx"))
+    set_input(wb, "screw_designation", "HIWIN R32-10K5-FSCDIN")
+    set_input(wb, "screw_preload", 400)                      # N
+    set_input(wb, "screw_length", 800)                       # mm
+    set_input(wb, "screw_accuracy_grade", "5")
+    edited = tmp_path / "edited.xlsx"
+    wb.save(edited)
+    screw = replace(a.screw, designation="HIWIN R32-10K5-FSCDIN", preload=400.0, length=0.8,
+                    accuracy_grade="5")
+    rep = size_axis(a.axis, a.profile, screw, a.installation, a.motor, a.requirements)
+    from leadscrew.accuracy import lead_deviation
+    for engine in ("libreoffice", "gnumeric"):
+        book, got = _purchase_after(tmp_path, edited, engine)
+        assert got["designation"] == ["HIWIN R32-10K5-FSCDIN"], engine
+        assert got["maker"] == ["HIWIN"], engine
+        assert got["nominal size (catalogue)"] == ["R32: nominal 32 mm"], engine
+        assert "differ from the catalogue" in got["catalogue entry"][0], engine
+        assert got["preload"] == pytest.approx([400.0]), engine
+        assert got["preload / Ca"] == pytest.approx([400.0 / a.screw.dynamic_rating]), engine
+        assert got["preload torque"] == pytest.approx(
+            [rep.quantities["preload_torque"][0]], rel=1e-9), engine
+        assert got["overall length"] == pytest.approx([800.0]), engine
+        assert got["accuracy class"] == ["ISO 3408 class 5"], engine
+        assert got["ep over the stroke"] == pytest.approx(
+            [lead_deviation(a.profile.stroke, "5", "ISO 3408") * 1e6], rel=1e-9), engine
+        assert got["v300"] == pytest.approx([23.0]), engine
+        assert got["sizing status"][0].startswith("READY" if rep.passed else "NOT READY")
+
+
+@pytest.mark.slow
+def test_a_failing_axis_is_not_ready_to_buy_in_both_engines(tmp_path):
+    """Gantry X fails its inertia ratio: its column and the sheet's verdict say NOT READY in
+    both engines, the passing axes READY; a single axis made to fail its life likewise."""
+    c = case("machine_xyz")
+    reports = reports_of(axes_of(c))
+    assert not reports["X"].passed and reports["Y"].passed and reports["Z"].passed
+    path = export_case(c, tmp_path / "xyz.xlsx")
+    v = case("vertical_axis")
+    wb = load_workbook(export_case(v, tmp_path / "v.xlsx"))
+    set_input(wb, "req_life_hours", 1e9)
+    failing = tmp_path / "v_fails.xlsx"
+    wb.save(failing)
+    for engine in ("libreoffice", "gnumeric"):
+        book, got = _purchase_after(tmp_path, path, engine)
+        x, y, z = got["sizing status"]
+        assert x.startswith("NOT READY: fails inertia ratio"), (engine, x)
+        assert y.startswith("READY") and z.startswith("READY"), engine
+        verdict = book["Purchasing"]["A4"].value
+        assert verdict.startswith("NOT READY TO BUY") and "axis X" in verdict, (engine, verdict)
+        assert got["governing check"][0] == "inertia ratio"
+        assert got["least margin"][0] == pytest.approx(reports["X"].governing.margin, rel=1e-9)
+        book, got = _purchase_after(tmp_path, failing, engine)
+        assert got["sizing status"][0].startswith("NOT READY: fails rating life"), engine
+        assert book["Purchasing"]["A4"].value.startswith("NOT READY TO BUY"), engine
+
+
+def test_concurrent_exports_to_one_new_file_one_wins_and_killed_exports_are_cleaned(tmp_path):
+    """Two writers race for one new file without --force: exactly one succeeds, the other gets
+    an InputError; a temporary file a killed export left behind is removed by the next
+    export, one of a live process is not."""
+    import threading
+    c = case("teaching")
+    target = tmp_path / "race.xlsx"
+    results = []
+    barrier = threading.Barrier(2)
+
+    def write():
+        barrier.wait()
+        try:
+            results.append(export_case(c, target))
+        except InputError as err:
+            results.append(err)
+    threads = [threading.Thread(target=write) for _ in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert sum(isinstance(r, InputError) for r in results) == 1, results
+    assert load_workbook(target)["Inputs"] is not None
+    dead = tmp_path / ".leadscrew-999999999-abc.xlsx"       # no such process
+    live = tmp_path / f".leadscrew-{os.getpid()}-xyz.xlsx"  # this one is alive
+    dead.write_bytes(b"partial")
+    live.write_bytes(b"partial")
+    export_case(c, tmp_path / "next.xlsx")
+    assert not dead.exists() and live.exists()
+    leftovers = [p.name for p in tmp_path.iterdir() if p.name.startswith(".leadscrew-")]
+    assert leftovers == [live.name]

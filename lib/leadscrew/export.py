@@ -1130,124 +1130,579 @@ class _Axis:
 
 
 # ---------------------------------------------------------------------------------- purchase
-_END_TEXT = {"fixed": "fixed (angular-contact pair)", "supported": "simple bearing",
-             "free": "free"}
+#: what each end of the shaft carries, by the end word of a support case ('fixed-supported')
+_END_TEXT = {"fixed": "fixed bearing (angular-contact pair, locknut)",
+             "supported": "support bearing (single radial bearing, free to float axially)",
+             "free": "no bearing (free end)"}
+_RFQ_SHEET = "RFQ catalogue"
+_RATING_BASIS = ("ISO 3408-5: basic ratings for 10^6 revolutions (90 % reliability); "
+                 "static: contact stress limit")
+_NOT_READY, _READY = "NOT READY", "READY"
+_BUYER_HINT = "(yellow: for the buyer or supplier to fill in)"
+_RED_FILL = PatternFill(fill_type="solid", fgColor="F4C2C2", bgColor="F4C2C2")
+_GREEN_FILL = PatternFill(fill_type="solid", fgColor="C8F0C8", bgColor="C8F0C8")
+_YELLOW_FILL = PatternFill(fill_type="solid", fgColor="FFF9C4", bgColor="FFF9C4")
+_SECTION = PatternFill("solid", fgColor="D9E2F3")
 
 
-def _end_machining(inst):
-    a, b = end_supports(inst.buckling_supports).split("-")
-    return f"drive end for {_END_TEXT[a]}, far end for {_END_TEXT[b]}"
+def _end_text(end):
+    """Excel text of the end word ``end`` (an expression): what that journal carries."""
+    out = end
+    for word, text in _END_TEXT.items():
+        out = f'IF({end}="{word}","{text}",{out})'
+    return out
 
 
-#: Purchasing rows: (field, unit kind or None)
-PURCHASE_FIELDS = (("axis", None), ("screw type", None), ("designation", None),
-                   ("nominal diameter", "length"), ("lead", "length"), ("starts", None),
-                   ("length", "length"), ("end machining", None),
-                   ("end supports (buckling / speed)", None), ("accuracy class", None),
-                   ("nut type", None), ("preload or backlash limit", None),
-                   ("required Ca", "force"), ("required C0a", "force"),
-                   ("quantity per machine", None))
+def _end_machining(ax, which):
+    """Formula text (no '='): the journal of the drive end (``which`` 0) or the far end (1),
+    from the bearing arrangement of the speed supports (the span between the bearings); the
+    diameters, locknut thread and keyway are the drawing's."""
+    return f'"per drawing; journal for: "&{_end_text(_end_word(ax, which))}'
+
+
+def _end_word(ax, which):
+    """Excel expression: the drive-end (0) or far-end (1) word of the speed supports."""
+    s = ax.i("installation.speed_supports")
+    return (f'LEFT({s},FIND("-",{s})-1)' if which == 0 else f'MID({s},FIND("-",{s})+1,20)')
+
+
+#: Purchasing rows: (section, field, unit kind: a unit kind, '%' a fraction, '#' a count or
+#: None for text). Rows that apply to no axis of the workbook (the ball-nut ratings of an Acme
+#: screw) are left out.
+PURCHASE_FIELDS = (
+    ("Sizing status", "sizing status", None),
+    ("Sizing status", "governing check", None),
+    ("Sizing status", "least margin", "%"),
+    ("Screw", "maker", None),
+    ("Screw", "designation", None),
+    ("Screw", "screw type", None),
+    ("Screw", "nominal size (catalogue)", None),
+    ("Screw", "shaft outer diameter", "length"),
+    ("Screw", "lead", "length"),
+    ("Screw", "starts", "#"),
+    ("Screw", "hand of thread", None),
+    ("Screw", "thread length", "length"),
+    ("Screw", "overall length", "length"),
+    ("Screw", "material", None),
+    ("Screw", "heat treatment", None),
+    ("Screw", "surface", None),
+    ("Load ratings", "rating basis", None),
+    ("Load ratings", "catalogue Ca", "force"),
+    ("Load ratings", "required Ca", "force"),
+    ("Load ratings", "catalogue C0a", "force"),
+    ("Load ratings", "required C0a", "force"),
+    ("Load ratings", "nut load rating", "force"),
+    ("Load ratings", "catalogue entry", None),
+    ("Nut", "nut type", None),
+    ("Nut", "nut material", None),
+    ("Nut", "thread form and class", None),
+    ("Nut", "flange shape and orientation", None),
+    ("Nut", "wipers / seals", None),
+    ("Nut", "preload class", None),
+    ("Nut", "preload", "force"),
+    ("Nut", "preload / Ca", "%"),
+    ("Nut", "preload torque", "torque"),
+    ("Nut", "backlash of the nut", "small_length"),
+    ("Nut", "allowed backlash", "small_length"),
+    ("Accuracy", "accuracy class", None),
+    ("Accuracy", "ep over the stroke", "small_length"),
+    ("Accuracy", "v300", "small_length"),
+    ("Accuracy", "required positioning accuracy", "small_length"),
+    ("Ends and supports", "drive-end journal", None),
+    ("Ends and supports", "far-end journal", None),
+    ("Ends and supports", "end drawing no.", None),
+    ("Ends and supports", "bearing arrangement", None),
+    ("Ends and supports", "support units", None),
+    ("Ends and supports", "end supports (buckling / speed)", None),
+    ("Operating data (for the supplier's check)", "peak axial load", "force"),
+    ("Operating data (for the supplier's check)", "mean axial load", "force"),
+    ("Operating data (for the supplier's check)", "peak screw speed", "speed"),
+    ("Operating data (for the supplier's check)", "mean screw speed", "speed"),
+    ("Operating data (for the supplier's check)", "peak linear speed", "linear_speed"),
+    ("Operating data (for the supplier's check)", "stroke", "length"),
+    ("Operating data (for the supplier's check)", "required life", "hours"),
+    ("Operating data (for the supplier's check)", "rating life", "hours"),
+    ("Operating data (for the supplier's check)", "orientation", None),
+    ("Operating data (for the supplier's check)", "self-locking", None),
+    ("Operating data (for the supplier's check)", "brake", None),
+    ("Operating data (for the supplier's check)", "holding torque", "torque"),
+    ("Lubrication", "lubricant", None),
+    ("Lubrication", "relubrication interval", None),
+    ("Commercial", "quantity per machine", "#"),
+    ("Commercial", "spares", "#"),
+    ("Commercial", "required date", None),
+    ("Commercial", "RFQ number", None),
+    ("Commercial", "buyer contact", None),
+    ("Commercial", "engineering approval", None),
+)
+#: commercial fields that belong to the whole request: one cell across the axes
+_RFQ_WIDE = ("RFQ number", "buyer contact", "engineering approval")
+#: what a blank field asks for (shown in the item column)
+_ASK = {"hand of thread": "right-hand unless stated", "thread length": "per drawing",
+        "heat treatment": "e.g. induction hardened, HRC", "surface": "e.g. black oxide",
+        "flange shape and orientation": "per maker's code / drawing",
+        "wipers / seals": "e.g. both ends", "end drawing no.": "journals, locknut, keyway",
+        "support units": "maker and type, drive / far end", "lubricant": "grease or oil",
+        "relubrication interval": "", "spares": "", "required date": "",
+        "RFQ number": "", "buyer contact": "", "engineering approval": "name, date"}
+
+
+def _nominal_name(entry):
+    """The nominal size as the catalogue names it: HIWIN 'R25' (the 24.5 mm is the shaft
+    outer diameter), an Acme '1/2' in, a trapezoidal 'Tr8'."""
+    import re
+    d = entry.designation
+    m = re.search(r"\bR(\d+)-", d)
+    if entry.kind == "ball" and m:
+        return f"R{m.group(1)}: nominal {m.group(1)} mm"
+    if entry.kind == "acme":
+        return f"{d.split('-')[0]} in nominal"
+    if entry.kind == "trapezoidal":
+        m = re.match(r"Tr(\d+)", d)
+        return f"Tr{m.group(1)}: nominal {m.group(1)} mm" if m else ""
+    return f"{entry.spec['nominal_diameter'] * 1000:g} mm nominal"
+
+
+def _write_rfq_catalogue(book):
+    """The catalogues as the Purchasing sheet looks them up (a hidden sheet): by designation
+    (spaces removed, case ignored, also without the maker's name) the maker, the nominal size
+    as catalogued, Ca, C0a, the nut type, the thread class and the catalogue."""
+    import re
+    from .cases import catalogue
+    ws = book.wb.create_sheet(_RFQ_SHEET)
+    _title(ws, "Catalogue data for the Purchasing sheet", "From data/ball_screws.csv, "
+           "acme_threads.csv, trapezoidal_threads.csv (looked up by designation)")
+    nut_types = {r["designation"]: r.get("nut_type") or "" for r in _table("ball_screws")}
+    cols = ["row", "key", "designation", "maker", "nominal size", "Ca [N]", "C0a [N]",
+            "nut type", "thread class", "catalogue", "note"]
+    _header(ws, 4, cols, [6, 30, 30, 14, 24, 10, 10, 10, 12, 40, 40])
+    rows, seen = [], set()
+    entries = catalogue()
+    for e in entries:
+        base = e.designation
+        keys = [base]
+        m = re.match(r"^[A-Z][A-Za-z]+\s+(?=\S*\d)", base)
+        if m and e.kind == "ball":
+            keys.append(base[m.end():])
+        for key in keys:
+            key = re.sub(r"\s+", "", key).lower()
+            if key in seen:
+                continue
+            seen.add(key)
+            cls = re.search(r"-(\d[GC])\b", base) if e.kind == "acme" else None
+            nut = nut_types.get(base, "") if e.kind == "ball" else f"{e.spec['nut_material']}"
+            # a thread's 'maker' is its standard (ASME B1.5, ISO 2904): the maker stays blank
+            short = re.split(r" formulas| \(|,", e.source)[0].strip()
+            rows.append((key, base, e.maker.split()[0] if e.kind == "ball" else "",
+                         _nominal_name(e), e.spec.get("dynamic_rating"),
+                         e.spec.get("static_rating"),
+                         f"{nut} nut" if nut else "", cls.group(1) if cls else "",
+                         short, "; ".join(e.notes)))
+    for k, row in enumerate(rows):
+        r = 5 + k
+        ws.cell(r, 1, k + 1)
+        for j, v in enumerate(row, 2):
+            _number_or_text(ws.cell(r, j), v)
+    last = 4 + len(rows)
+    for name, col in (("tab_rfq_row", "A"), ("tab_rfq_key", "B"), ("tab_rfq_maker", "D"),
+                      ("tab_rfq_nominal", "E"), ("tab_rfq_ca", "F"), ("tab_rfq_c0a", "G"),
+                      ("tab_rfq_nut", "H"), ("tab_rfq_class", "I"), ("tab_rfq_source", "J"),
+                      ("tab_rfq_note", "K")):
+        book.name(name, _ref(ws.title, col, 5, col, last))
+    ws.sheet_state = "hidden"
+    return ws
+
+
+def _rfq_lookup(ax, col):
+    """Excel expression: column ``col`` (a tab_rfq_* name) of the axis' catalogue row, '' when
+    the designation is not in the catalogues."""
+    row = ax.n("rfq_catalogue_row")
+    return f'IF({row}=0,"",""&INDEX({col},{row}))'
+
+
+def _sig_format(value, digits=4):
+    """A number format that shows ``value`` (display units) to about ``digits`` significant
+    figures, thousands grouped."""
+    try:
+        v = abs(float(value))
+    except (TypeError, ValueError):
+        return "#,##0.00"
+    if not math.isfinite(v) or v == 0:
+        return "#,##0.00"
+    decimals = max(0, min(6, digits - 1 - math.floor(math.log10(v))))
+    return "#,##0" + ("." + "0" * decimals if decimals else "")
 
 
 def _purchase_values(ax, qty):
-    """{field: cell value (formula or text)} of one axis."""
-    s, us = ax.screw, ax.units
-    lsz = ax.size
-    out = {"axis": ("text", ax.title),
-           "screw type": ("f", f"={ax.i('screw.kind')}"),
-           "designation": ("f", f"={ax.i('screw.designation')}"),
-           "nominal diameter": ("f", f"={ax.i('screw.nominal_diameter')}/{lsz('length')}"),
-           "lead": ("f", f"={ax.i('screw.lead')}/{lsz('length')}"),
-           "starts": ("f0", f"={ax.i('screw.starts')}"),
-           "length": ("f", f"={ax.i('screw.length')}/{lsz('length')}"),
-           "end machining": ("text", _end_machining(ax.inst)),
-           "end supports (buckling / speed)": (
-               "f", f'={ax.i("installation.buckling_supports")}&" / "&'
-                    f'{ax.i("installation.speed_supports")}'),
-           "accuracy class": ("f", f'=IF({ax.i("screw.accuracy_grade")}="","not specified",'
-                                   f'{ax.i("screw.accuracy_grade")}&" "&'
-                                   f'{ax.i("screw.accuracy_standard")})')}
-    nut = ((s.preload_method if s.preload_method != "none" else "no preload")
-           if s.kind == "ball" else (s.nut_material or "thread nut"))
-    out["nut type"] = ("text", f"{s.kind} nut, {nut}")
-    if s.preload > 0:
-        limit = f"preload {us.to_display(s.preload, 'force'):.4g} {us.label('force')}"
-    elif ax.req.backlash is not None:
-        limit = (f"backlash <= {us.to_display(ax.req.backlash, 'small_length'):.4g} "
-                 f"{us.label('small_length')}")
-    elif s.backlash > 0:
-        limit = (f"backlash {us.to_display(s.backlash, 'small_length'):.4g} "
-                 f"{us.label('small_length')} (standard)")
+    """{field: (how, value, number format or None)} of one axis: ``how`` is 'f' (a formula),
+    'buyer' (a blank for the buyer), 'na' (does not apply to this screw) or 'num'."""
+    from .accuracy import _in_band
+    from .formula import sumproduct
+    s, rep = ax.screw, ax.report.quantities
+    i, names = ax.i, ax.names
+
+    def disp(ref, kind, optional=False, value=None):
+        """A display-unit formula of the SI cell ``ref``."""
+        f = f"{ref}/{ax.size(kind)}"
+        if optional:
+            f = f'IF({ref}="","",{f})'
+        v = None if value is None else ax.units.to_display(value, kind)
+        return ("f", "=" + f, _sig_format(v) if v is not None else "#,##0.00")
+
+    def q(key, kind):
+        if key not in names:
+            return ("na", "n/a", None)
+        return disp(names[key], kind, value=rep[key][0] if key in rep else None)
+
+    def inp(key, kind, optional=False):
+        value = getattr(s, key.split(".")[1], None) if key.startswith("screw.") else None
+        return disp(i(key), kind, optional, value)
+
+    ball, thread = ax.ball, not ax.ball
+    na = ("na", "n/a", None)
+    out = {}
+    # sizing status, from the Checks sheet: a failing axis must not look ready to buy
+    cks = ax.report.checks
+    first, last = 5, 5 + len(cks) - 1
+    col = lambda c: _ref(ax.checks_sheet, c, first, c, last)        # noqa: E731
+    fails = f'COUNTIF({col("G")},"FAIL")'
+    gov_name = f'INDEX({col("A")},MATCH({ax.n("governing")},{col("B")},0))'
+    out["sizing status"] = ("f", (
+        f'=IFERROR(IF({ax.n("passed")}="yes","{_READY}: all {len(cks)} checks pass",'
+        f'IF({fails}=0,"{_NOT_READY}: a check gives an error (see {ax.checks_sheet})",'
+        f'"{_NOT_READY}: fails "&{gov_name}&IF({fails}>1," and "&({fails}-1)&" more","")'
+        f'&" (see {ax.checks_sheet})")),"{_NOT_READY}: the checks give an error")'), None)
+    out["governing check"] = ("f", f'=IFERROR({gov_name},"error")', None)
+    out["least margin"] = ("f", f'=IFERROR(MIN({col("F")}),"error")', "0.0%")
+    # the screw
+    out["maker"] = ("f", "=" + _rfq_lookup(ax, "tab_rfq_maker"), None)
+    out["designation"] = ("f", f"={i('screw.designation')}", None)
+    out["screw type"] = ("f", f'={i("screw.kind")}&IF({i("screw.kind")}="ball"," screw",'
+                              f'" lead screw")', None)
+    out["nominal size (catalogue)"] = ("f", "=" + _rfq_lookup(ax, "tab_rfq_nominal"), None)
+    out["shaft outer diameter"] = inp("screw.nominal_diameter", "length")
+    out["lead"] = inp("screw.lead", "length")
+    out["starts"] = ("f", f"={i('screw.starts')}", "0")
+    out["overall length"] = inp("screw.length", "length")
+    out["material"] = ("f", f"={i('screw.material')}", None)
+    for fld in ("hand of thread", "thread length", "heat treatment", "surface"):
+        out[fld] = ("buyer", "", None)
+    # load ratings
+    if ball:
+        out["rating basis"] = ("f", f'=IF({i("screw.kind")}="ball","{_RATING_BASIS}",'
+                                    f'"nut load rating")', None)
+        out["catalogue Ca"] = inp("screw.dynamic_rating", "force", optional=True)
+        out["catalogue C0a"] = inp("screw.static_rating", "force", optional=True)
+        out["required Ca"] = q("required_dynamic_rating", "force")
+        if out["required Ca"][0] == "na":
+            out["required Ca"] = ("na", "no life required", None)
+        out["required C0a"] = q("required_static_rating", "force")
+        out["nut load rating"] = na
+        row = ax.n("rfq_catalogue_row")
+        ca, c0a = i("screw.dynamic_rating"), i("screw.static_rating")
+        out["catalogue entry"] = ("f", (
+            f'=IF({row}=0,"not in the catalogues: the supplier to confirm Ca and C0a",'
+            f'IF(AND(ABS(INDEX(tab_rfq_ca,{row})-{ca})<=0.5,'
+            f'ABS(INDEX(tab_rfq_c0a,{row})-{c0a})<=0.5),"Ca, C0a as catalogued: "&'
+            f'INDEX(tab_rfq_source,{row}),"the Inputs differ from the catalogue (Ca "&'
+            f'INDEX(tab_rfq_ca,{row})&" N, C0a "&INDEX(tab_rfq_c0a,{row})&" N): check"))'),
+            None)
     else:
-        limit = "standard backlash (no limit required)"
-    out["preload or backlash limit"] = ("text", limit)
-    for fld, key in (("required Ca", "required_dynamic_rating"),
-                     ("required C0a", "required_static_rating")):
-        if key in ax.names:
-            out[fld] = ("f", f"={ax.names[key]}/{lsz('force')}")
-    out["quantity per machine"] = ("num", qty.get(ax.title, 1) if isinstance(qty, dict)
-                                   else qty)
+        out["rating basis"] = ("f", f'=IF({i("screw.kind")}="ball","{_RATING_BASIS}",'
+                                    f'"nut load rating (the nut maker\'s value to confirm)")',
+                               None)
+        for fld in ("catalogue Ca", "catalogue C0a", "required Ca", "required C0a"):
+            out[fld] = na
+        out["nut load rating"] = inp("screw.nut_rating", "force", optional=True)
+        row = ax.n("rfq_catalogue_row")
+        out["catalogue entry"] = ("f", (
+            f'=IF({row}=0,"not in the catalogues: the supplier to state the nut rating",'
+            f'INDEX(tab_rfq_source,{row})&IF(INDEX(tab_rfq_note,{row})="","","; "&'
+            f'INDEX(tab_rfq_note,{row})))'), None)
+    # the nut
+    out["nut type"] = ("f", f'=IF({i("screw.kind")}="ball",' + _rfq_lookup(
+        ax, "tab_rfq_nut") + f',"thread nut")', None) if ball else \
+        ("f", f'="thread nut, "&{i("screw.nut_material")}', None)
+    if thread:
+        out["nut material"] = ("f", f'={i("screw.nut_material")}', None)
+        out["thread form and class"] = ("f", (
+            f'=IF({i("screw.kind")}="acme","Acme 29° (ASME B1.5)",'
+            f'"trapezoidal 30° (ISO 2904)")&IF(' + _rfq_lookup(ax, "tab_rfq_class")
+            + '="",", class: to state",", class "&' + _rfq_lookup(ax, "tab_rfq_class")
+            + ")"), None)
+    else:
+        out["nut material"] = out["thread form and class"] = na
+    out["flange shape and orientation"] = ("buyer", "", None)
+    out["wipers / seals"] = ("buyer", "", None)
+    if ball:
+        pm = i("screw.preload_method")
+        out["preload class"] = ("f", f'=IF({pm}="none","no preload (standard backlash)",{pm})',
+                                None)
+        out["preload"] = inp("screw.preload", "force")
+        out["preload / Ca"] = ("f", f'=IF(OR({i("screw.dynamic_rating")}="",'
+                                    f'{i("screw.dynamic_rating")}=0),"",{i("screw.preload")}/'
+                                    f'{i("screw.dynamic_rating")})', "0.0%")
+        out["preload torque"] = q("preload_torque", "torque")
+    else:
+        out["preload class"] = out["preload"] = out["preload / Ca"] = na
+        out["preload torque"] = na
+    out["backlash of the nut"] = inp("screw.backlash", "small_length")
+    out["allowed backlash"] = ("f", f'=IF({i("requirements.backlash")}="","not required",'
+                                    f'{i("requirements.backlash")}/{ax.size("small_length")})',
+                               _sig_format(ax.units.to_display(ax.req.backlash, "small_length"))
+                               if ax.req.backlash else "#,##0.000")
+    # accuracy: the class, and its ep over the stroke and v300 from the lead-accuracy table
+    grade, std = i("screw.accuracy_grade"), i("screw.accuracy_standard")
+    out["accuracy class"] = ("f", f'=IF({grade}="","not specified",TRIM({std}&" class "&'
+                                  f'{grade}))', None)
+    used = (f'IF(TRIM({std})="","",IFERROR(VLOOKUP(LOWER(TRIM({std})),tab_accuracy_aliases,2,'
+            f'FALSE),{std}))')
+    rows = _class_rows.expr(grade_match=f'(tab_accuracy_grade=TRIM(""&{grade}))',
+                            standard_given=f'({used}<>"")',
+                            standard_match=f"(tab_accuracy_standard={used})")
+    table = dict(transport=Expr("tab_accuracy_transport"), travel_min=Expr("tab_accuracy_min"),
+                 travel_max=Expr("tab_accuracy_max"))
+    travel = Expr(i("profile.stroke"))
+    hits = _class_hits.expr(travel=travel, rows=rows, **table)
+    ep = _class_deviation.expr(travel=travel, rows=rows, v300=Expr("tab_accuracy_v300"),
+                               ep=Expr("tab_accuracy_ep"), **table)
+    tr = table["transport"]
+    v300 = sumproduct(rows, (tr + (1 - tr) * _in_band(travel, table["travel_min"],
+                                                      table["travel_max"]))
+                      * Expr("tab_accuracy_v300"))
+    small = ax.size("small_length")
+    try:
+        from .accuracy import lead_deviation
+        fmt = _sig_format(ax.units.to_display(lead_deviation(
+            ax.profile.stroke, s.accuracy_grade, standard=s.accuracy_standard),
+            "small_length"), 3) if s.accuracy_grade else "#,##0.0"
+    except Exception:                # a class the table does not hold: blank cells anyway
+        fmt = "#,##0.0"
+    no_class = f'IF({grade}="","no class given","class not in the table")'
+    out["ep over the stroke"] = ("f", f'=IF({hits.text}=1,({ep.text})/{small},{no_class})',
+                                 fmt)
+    out["v300"] = ("f", f'=IF({hits.text}=1,({v300.text})/{small},{no_class})', fmt)
+    out["required positioning accuracy"] = (
+        "f", f'=IF({i("requirements.accuracy")}="","not required",'
+             f'{i("requirements.accuracy")}/{small})',
+        _sig_format(ax.units.to_display(ax.req.accuracy, "small_length"), 3)
+        if ax.req.accuracy else "#,##0.0")
+    # ends and supports
+    out["drive-end journal"] = ("f", "=" + _end_machining(ax, 0), None)
+    out["far-end journal"] = ("f", "=" + _end_machining(ax, 1), None)
+    sp = i("installation.speed_supports")
+    out["bearing arrangement"] = ("f", '="drive end: "&' + _end_text(_end_word(ax, 0))
+                                  + '&"; far end: "&' + _end_text(_end_word(ax, 1)), None)
+    out["end drawing no."] = ("buyer", "", None)
+    out["support units"] = ("buyer", "", None)
+    out["end supports (buckling / speed)"] = (
+        "f", f'={i("installation.buckling_supports")}&" / "&{sp}', None)
+    # operating data
+    out["peak axial load"] = q("peak_force", "force")
+    out["mean axial load"] = q("equivalent_load" if ball else "rms_force", "force")
+    out["peak screw speed"] = q("max_screw_speed", "speed")
+    if "mean_screw_speed" in names:
+        out["mean screw speed"] = q("mean_screw_speed", "speed")
+    else:
+        from .life import _time_mean as mean
+        out["mean screw speed"] = ("f", "=(" + mean.expr(
+            values=Expr(ax.n("phase_w")), times=Expr(ax.n("phase_time"))).text
+            + f")/{ax.size('speed')}", "#,##0.0")
+    out["peak linear speed"] = q("move_peak_speed", "linear_speed")
+    out["stroke"] = disp(i("profile.stroke"), "length", value=ax.profile.stroke)
+    lh = i("requirements.life_hours")
+    out["required life"] = ("f", f'=IF({lh}="","not specified",{lh}/{ax.size("hours")})',
+                            "#,##0")
+    out["rating life"] = q("life_hours", "hours") if ball else na
+    if ball:
+        out["rating life"] = (*out["rating life"][:2], "#,##0")
+    o = i("axis.orientation")
+    out["orientation"] = ("f", f'=IF({o}="inclined","inclined "&TEXT({i("axis.incline")}'
+                               f'/{excel_number(deg)},"0.0")&"°",{o})', None)
+    back = names["back_efficiency"]
+    out["self-locking"] = ("f", f'=IF({back}<=0,"yes (back-driving efficiency <= 0)",'
+                                f'"no (the load back-drives the screw)")', None)
+    out["brake"] = ("f", f'=IF({o}="horizontal","not needed (horizontal axis)",IF({back}<=0,'
+                         f'"not needed to hold (self-locking)","needed: the load back-drives '
+                         f'the screw"))', None)
+    out["holding torque"] = q("holding_torque", "torque")
+    if out["holding torque"][0] == "na":
+        out["holding torque"] = ("na", "n/a (horizontal at export)", None)
+    out["lubricant"] = ("buyer", "", None)
+    out["relubrication interval"] = ("buyer", "", None)
+    # commercial
+    if isinstance(qty, dict):
+        out["quantity per machine"] = ("num", qty.get(ax.title, 1), "0")
+    else:
+        out["quantity per machine"] = ("f", '=IFERROR(VALUE(""&VLOOKUP("quantity",case_meta,2,'
+                                            'FALSE)),1)', "0")
+    for fld in ("spares", "required date") + _RFQ_WIDE:
+        out[fld] = ("buyer", "", None)
     return out
 
 
 def _write_purchasing(book, axes, meta):
-    """The purchase list: one column per axis, one row per field, so that it prints readably
-    (portrait for one or two axes, landscape for more, one page wide)."""
+    """The request for quotation: one column per axis, one row per field, every value a live
+    formula of the Inputs, the calculation sheets and the Checks (the sizing status of each
+    axis on top: a failing axis reads NOT READY), the fields nobody knows yet as yellow blanks
+    for the buyer. It prints one page wide (portrait for one or two axes, landscape for more)."""
+    _write_rfq_catalogue(book)
+    cat = book.wb[_RFQ_SHEET]
+    # the catalogue row of each axis' designation (0: not catalogued)
+    _text(cat["M4"], "axis").font = Font(bold=True)
+    _text(cat["N4"], "catalogue row of its designation").font = Font(bold=True)
+    for k, ax in enumerate(axes):
+        r = 5 + k
+        _text(cat.cell(r, 13), ax.title)
+        cat.cell(r, 14, f'=SUMPRODUCT((tab_rfq_key=LOWER(SUBSTITUTE(SUBSTITUTE('
+                        f'{ax.i("screw.designation")}," ",""),CHAR(160),"")))*tab_rfq_row)')
+        book.name(ax.n("rfq_catalogue_row"), _ref(cat.title, "N", r))
+
     ws = book.wb.create_sheet("Purchasing")
-    _title(ws, f"Purchase list: {meta.get('name', '')}")
-    _text(ws["A2"], f"case {meta.get('name', '')}, revision {meta.get('revision', '')}, "
-                    f"date {meta.get('date', '')}").font = Font(italic=True, color="555555")
-    last_col = get_column_letter(2 + len(axes))
+    nax = len(axes)
+    last_col = get_column_letter(2 + nax)
+    meta_of = lambda key: f'IFERROR(""&VLOOKUP("{key}",case_meta,2,FALSE),"")'  # noqa: E731
+    _text(ws["A1"], "Request for quotation: lead screws" if all(not a.ball for a in axes)
+          else "Request for quotation: ball screws" if all(a.ball for a in axes)
+          else "Request for quotation: screws").font = Font(bold=True, size=14)
+    ws["A2"] = (f'="case "&{meta_of("name")}&", revision "&{meta_of("revision")}&", date "&'
+                f'{meta_of("date")}')
+    ws["A2"].font = Font(italic=True, color="555555")
+    ws.merge_cells(f"A2:{last_col}2")
     if meta.get("notes"):
         ws.merge_cells(f"A3:{last_col}3")
-        _text(ws["A3"], meta["notes"]).alignment = Alignment(wrap_text=True, vertical="top")
+        ws["A3"] = "=" + meta_of("notes")
+        ws["A3"].alignment = Alignment(wrap_text=True, vertical="top")
         ws.row_dimensions[3].height = 15 * max(1, min(4, len(str(meta["notes"])) //
-                                                      (30 + 34 * len(axes)) + 1))
-    _header(ws, 5, ["item", "unit"] + [ax.title if ax.prefix else "value" for ax in axes],
-            [30, 8] + [34] * len(axes))
+                                                      (36 + 30 * nax) + 1))
+    # the verdict of the whole request
+    failing = "+".join(f'IFERROR(--({ax.n("passed")}<>"yes"),1)' for ax in axes)
+    names = "&".join(f'IF(IFERROR({ax.n("passed")}="yes",FALSE),"","{ax.title} ")'
+                     for ax in axes)
+    verdict = (f'=IF({failing}=0,"{_READY} TO QUOTE: every axis passes its sizing checks",'
+               f'"{_NOT_READY} TO BUY: "&' +
+               (f'"sizing fails on axis "&TRIM({names})&" (see the sizing status)")'
+                if nax > 1 else '"the sizing checks fail (see the sizing status)")'))
+    ws["A4"] = verdict
+    ws["A4"].font = Font(bold=True, size=12)
+    ws.merge_cells(f"A4:{last_col}4")
+    ws.row_dimensions[4].height = 20
+    ws.conditional_formatting.add("A4", FormulaRule(formula=[f'LEFT($A$4,9)="{_NOT_READY}"'],
+                                                    fill=_RED_FILL))
+    ws.conditional_formatting.add("A4", FormulaRule(formula=[f'LEFT($A$4,5)="{_READY}"'],
+                                                    fill=_GREEN_FILL))
+    _header(ws, 5, ["item", "unit"] + [f"axis {ax.title}" if ax.prefix else "value"
+                                      for ax in axes],
+            [34, 9] + [34 if nax > 1 else 46] * nax)
+    ws.row_dimensions[5].height = 18
     qty = meta.get("quantity", 1)
     values = [_purchase_values(ax, qty) for ax in axes]
-    units = axes[0].units
-    for k, (fld, kind) in enumerate(PURCHASE_FIELDS[1:]):
-        r = 6 + k
-        _text(ws.cell(r, 1), fld).font = Font(bold=True)
-        if kind:
-            _text(ws.cell(r, 2), units.label(kind))
-        for j in (1, 2):
-            ws.cell(r, j).alignment = Alignment(vertical="top")
-        lines = 1
+    r = 6
+    section = None
+    status_rows, field_rows = [], []
+    for sec, fld, kind in PURCHASE_FIELDS:
+        if all(v.get(fld, ("na",))[0] == "na" for v in values):
+            continue                            # applies to no axis of this workbook
+        if sec != section:
+            section = sec
+            c = _text(ws.cell(r, 1), sec)
+            c.font = Font(bold=True, color="1F4E79")
+            for j in range(1, 3 + nax):
+                ws.cell(r, j).fill = _SECTION
+            ws.row_dimensions[r].height = 16
+            r += 1
+        ask = _ASK.get(fld)
+        item = _text(ws.cell(r, 1), fld)
+        item.font = Font(bold=True)
+        if ask:
+            # the hint in a smaller line under the field's name
+            item.value = f"{fld}\n({ask})"
+            item.font = Font(bold=True)
+        item.alignment = Alignment(vertical="top", wrap_text=True)
+        u = ws.cell(r, 2)
+        if kind and kind not in ("%", "#"):
+            u.value = axes[0].label(kind)
+        u.alignment = Alignment(vertical="top")
+        lines = 2 if ask else 1
+        wide = fld in _RFQ_WIDE
         for j, v in enumerate(values):
-            how, val = v.get(fld, ("text", ""))
+            how, val, fmt = v.get(fld, ("na", "n/a", None))
             c = ws.cell(r, 3 + j)
-            if how == "text":
-                _text(c, val)
-                lines = max(lines, -(-len(str(val)) // 36))
-            else:
+            if wide and j > 0:
+                continue
+            if how == "f":
                 c.value = val
-            if kind:
-                c.number_format = "0.00"
-            elif how in ("f0", "num"):
-                c.number_format = "0"
+            elif how == "num":
+                c.value = val
+            else:
+                _text(c, val)
+            if how == "buyer":
+                c.fill = _YELLOW
+            elif how == "na":
+                c.font = Font(color="777777")
+            if fmt:
+                c.number_format = fmt
             c.alignment = Alignment(wrap_text=True, vertical="top", horizontal="left")
-        ws.row_dimensions[r].height = 15 * lines       # LibreOffice does not grow the row
-        for j in range(1, 3 + len(axes)):
+            lines = max(lines, _lines_of(ax=axes[j], fld=fld, how=how, val=val,
+                                         width=34 if nax > 1 else 46))
+        if wide and nax > 1:
+            ws.merge_cells(start_row=r, start_column=3, end_row=r, end_column=2 + nax)
+        ws.row_dimensions[r].height = 13.5 * lines + 2   # LibreOffice does not grow the row
+        for j in range(1, 3 + nax):
             ws.cell(r, j).border = _THIN
-    r = 6 + len(PURCHASE_FIELDS) - 1 + 1
+        if fld == "sizing status":
+            status_rows.append(r)
+        field_rows.append(r)
+        r += 1
+    last = r - 1
+    # live colours: the status red or green, and any blank a formula gives yellow
+    for sr in status_rows:
+        rng = f"C{sr}:{last_col}{sr}"
+        ws.conditional_formatting.add(rng, FormulaRule(
+            formula=[f'LEFT(C{sr},9)="{_NOT_READY}"'], fill=_RED_FILL, font=Font(bold=True)))
+        ws.conditional_formatting.add(rng, FormulaRule(
+            formula=[f'LEFT(C{sr},5)="{_READY}"'], fill=_GREEN_FILL, font=Font(bold=True)))
+    ranges, start = [], field_rows[0]
+    for a, b in zip(field_rows, field_rows[1:] + [None]):
+        if b != a + 1:                      # a block of field rows ends (a section follows)
+            ranges.append(f"C{start}:{last_col}{a}")
+            start = b
+    ws.conditional_formatting.add(" ".join(ranges), FormulaRule(
+        formula=[f'LEN(C{field_rows[0]})=0'], fill=_YELLOW_FILL))
+    r = last + 1
     note = ws.cell(r, 1)
-    _text(note, f"Lengths in {units.label('length')}, ratings in {units.label('force')}; the "
-          "required ratings are live formulas from the Life and Thrust sheets.")
-    note.font = Font(italic=True, color="555555")
+    _text(note, "Every value is a live formula of the Inputs, the calculation sheets and the "
+          "Checks (units in column B); catalogue data from the hidden sheet "
+          f"'{_RFQ_SHEET}'. {_BUYER_HINT[1:-1].capitalize()}; 'n/a': does not apply to that "
+          "screw. The supplier is asked to quote to these data and to state any deviation.")
+    note.font = Font(italic=True, color="555555", size=9)
     ws.merge_cells(f"A{r}:{last_col}{r}")
     note.alignment = Alignment(wrap_text=True, vertical="top")
-    ws.row_dimensions[r].height = 30
+    ws.row_dimensions[r].height = 40
     ws.freeze_panes = "C6"
     ws.print_area = f"A1:{last_col}{r}"
-    ws.print_title_cols = "A:B"
-    ws.page_setup.orientation = "portrait" if len(axes) <= 2 else "landscape"
-    ws.page_setup.paperSize = ws.PAPERSIZE_A4
+    ws.print_title_rows = "5:5"
+    ws.page_setup.orientation = "portrait" if nax <= 2 else "landscape"
+    ws.page_setup.paperSize = (ws.PAPERSIZE_LETTER if axes[0].units.name == "inch"
+                               else ws.PAPERSIZE_A4)
     ws.page_setup.fitToWidth = 1
     ws.page_setup.fitToHeight = 0
     ws.sheet_properties.pageSetUpPr.fitToPage = True
+    ws.print_options.horizontalCentered = True
+    ws.page_margins.left = ws.page_margins.right = 0.5
+    ws.oddFooter.left.text = str(meta.get("name", ""))[:80].replace("&", "&&")
+    ws.oddFooter.right.text = "Purchasing, page &P of &N"
+
+
+def _lines_of(ax, fld, how, val, width):
+    """Lines a value takes in its column (a guess from the values at export): the row height
+    LibreOffice does not grow by itself."""
+    guess = {"sizing status": 60, "catalogue entry": 90 if ax.ball else 150,
+             "drive-end journal": 70, "far-end journal": 70, "bearing arrangement": 110, "rating basis": 95 if ax.ball else 50,
+             "self-locking": 40, "brake": 45, "thread form and class": 45,
+             "designation": len(ax.screw.designation), "nut type": 30}
+    n = guess.get(fld, len(str(val)) if how != "f" else 10)
+    return max(1, -(-n // int(width * 1.1)))
 
 
 def _rows_of(candidates):
