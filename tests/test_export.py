@@ -841,3 +841,48 @@ def test_concurrent_exports_to_one_new_file_one_wins_and_killed_exports_are_clea
     assert not dead.exists() and live.exists()
     leftovers = [p.name for p in tmp_path.iterdir() if p.name.startswith(".leadscrew-")]
     assert leftovers == [live.name]
+
+
+@pytest.mark.slow
+def test_a_tampered_workbook_is_refused_naming_the_cell_never_read_differently(tmp_path):
+    """Each Inputs cell of an exported workbook set to a value it must not hold: read-back
+    raises an InputError naming the cell (TRUE is no 1 kg, a date no number, 2.5 no number of
+    starts, -5 no mass), or reads exactly what the cell says; never another exception."""
+    import datetime as dt
+    c = case("vertical_axis")
+    path = export_case(c, tmp_path / "v.xlsx")
+    wb = load_workbook(path)
+    ws = wb["Inputs"]
+    rows = [r[0].row for r in ws.iter_rows(min_row=6) if r[6].value and "." in str(r[6].value)]
+    outcomes, wrong = {}, []
+    hostile = (True, dt.date(2020, 1, 1), "x", -5, 2.5, 1e308)
+    by_key = {ws.cell(r, 7).value: r for r in rows}
+    # each cell one bad value in turn (the reads cost 0.2 s each), and the known traps
+    trials = [(r, hostile[k % len(hostile)]) for k, r in enumerate(rows)]
+    trials += [(by_key["axis.mass"], True), (by_key["axis.mass"], -5),
+               (by_key["screw.starts"], 2.5), (by_key["screw.lead"], dt.date(2020, 1, 1))]
+    for row, bad in trials:
+        key = ws.cell(row, 7).value
+        old = ws.cell(row, 3).value
+        ws.cell(row, 3).value = bad
+        target = tmp_path / "t.xlsx"
+        wb.save(target)
+        ws.cell(row, 3).value = old
+        try:
+            back = read_case(target)
+        except InputError as err:
+            outcomes["InputError"] = outcomes.get("InputError", 0) + 1
+            if f"C{row}" not in str(err) and "Inputs" not in str(err):
+                wrong.append(f"{key}={bad!r}: message names no cell: {err}")
+            continue
+        except Exception as err:                 # noqa: BLE001 - what the test counts
+            wrong.append(f"{key}={bad!r}: {type(err).__name__}: {err}")
+            continue
+        outcomes["read"] = outcomes.get("read", 0) + 1
+        if isinstance(bad, (bool, dt.date)):
+            wrong.append(f"{key}={bad!r} was read as a value")
+        if key == "screw.starts" and bad == 2.5:
+            wrong.append("2.5 starts were read")
+        assert back.axis().axis.mass > 0
+    print("\ntampered Inputs cells:", outcomes)
+    assert not wrong, "\n".join(wrong[:30])

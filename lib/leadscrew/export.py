@@ -1894,19 +1894,65 @@ def export_axes(path, axes, meta=None, candidates=None, overwrite=False):
     path = _check_target(path, overwrite)
     book = build_workbook(axes, meta, candidates)
     folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".leadscrew-", suffix=".xlsx", dir=folder)
+    _remove_stale_temporaries(folder)
+    fd, tmp = tempfile.mkstemp(prefix=f"{_TEMP_PREFIX}{os.getpid()}-", suffix=".xlsx",
+                               dir=folder)
     os.close(fd)
     try:
         book.wb.save(tmp)
         umask = os.umask(0)        # mkstemp makes the file private; give it the usual mode
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, path)
+        if overwrite:
+            os.replace(tmp, path)
+        else:
+            # a hard link is created only if the name is free: of two writers racing for one
+            # new file, exactly one gets it and the other fails cleanly
+            try:
+                os.link(tmp, path)
+            except FileExistsError:
+                raise InputError("path", str(path), "already exists (written by another "
+                                 "export meanwhile); pass overwrite=True (--force on the "
+                                 "command line) to replace it") from None
+            os.unlink(tmp)
     except BaseException:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
     return path
+
+
+#: temporary files of an export in progress: '.leadscrew-<pid>-<random>.xlsx'
+_TEMP_PREFIX = ".leadscrew-"
+
+
+def _remove_stale_temporaries(folder):
+    """Delete temporary files that a killed export left in ``folder`` (their process is
+    gone); another export's file in progress is left alone."""
+    try:
+        names = os.listdir(folder)
+    except OSError:
+        return
+    for name in names:
+        if not (name.startswith(_TEMP_PREFIX) and name.endswith(".xlsx")):
+            continue
+        pid = name[len(_TEMP_PREFIX):].split("-", 1)[0]
+        if pid.isdigit() and _alive(int(pid)):
+            continue
+        try:
+            os.unlink(os.path.join(folder, name))
+        except OSError:
+            pass
+
+
+def _alive(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
 
 
 def export_case(case, path, overwrite=False, candidates=None):
@@ -1934,9 +1980,17 @@ def read_inputs(path):
     return {title: objs for title, _, _, objs in _read_axes(wb)}
 
 
+#: the largest workbook read back [bytes]: an exported one is about 50-150 kB per axis
+MAX_WORKBOOK_BYTES = 5_000_000
+
+
 def _open(path):
-    if not os.path.exists(path):
-        raise InputError("path", str(path), "must be an existing workbook")
+    if not os.path.isfile(path):
+        raise InputError("path", str(path), "must be an existing workbook file")
+    size = os.path.getsize(path)
+    if size > MAX_WORKBOOK_BYTES:
+        raise InputError("path", str(path), f"is {size:,} bytes; a sizing workbook is at "
+                         f"most {MAX_WORKBOOK_BYTES:,} bytes")
     try:
         wb = load_workbook(path, read_only=False, data_only=False)
     except Exception as e:      # not a zip, not an xlsx: openpyxl's own exceptions vary
@@ -1972,13 +2026,26 @@ def _read_axes(wb):
                              "the case again in the other system instead")
         groups = {g: {} for g in _GROUP_PREFIX}
         ext = {}
+        seen = {}
+        cells = {}
         for row in ws.iter_rows(min_row=6, max_col=7):
             key = row[6].value
             if not key or "." not in str(key):
                 continue
             group, field = str(key).split(".", 1)
+            where = f"{ws.title}!C{row[2].row} ({key})"
+            if (group, field) in seen:
+                raise InputError(where, key, f"is the key of row {seen[(group, field)]} too: "
+                                 "each input has one row")
+            seen[(group, field)] = row[2].row
+            if (group, field) not in kinds:
+                raise InputError(f"{ws.title}!G{row[2].row}", key, "must be an input key of "
+                                 "the Inputs sheet (do not edit column G)")
             kind = kinds.get((group, field))
             raw = row[2].value
+            if isinstance(raw, (bool, datetime.date, datetime.time, datetime.timedelta)):
+                raise InputError(where, raw, "must be a number or a text as written at "
+                                 "export (TRUE, a date or a time is none of them)")
             if (group, field) == ("installation", "axial_load_on_whirl"):
                 text = "" if raw is None else str(raw).strip().lower()
                 if text not in ("", "yes", "no", "true", "false"):
@@ -1999,21 +2066,28 @@ def _read_axes(wb):
                 value = raw if kind in _EXTRA_KINDS else _snap(us.from_display(float(raw),
                                                                                 kind))
             if field.startswith("external "):
+                schema_field("axis", "external_force").check(value or 0.0, where)
                 ext[field[len("external "):]] = value or 0.0
             elif value is not None:
+                schema_field(group, field).check(value, where)    # as the case loader does
                 groups[group][field] = value
+                cells[field] = where
         a = groups["axis"]
         a["incline"] = a.get("incline", 0.0) / deg
         a["external_force"] = _external_force({p: f for p, f in ext.items() if f})
         a = {k: v for k, v in a.items()}
-        if "starts" in groups["screw"]:
-            groups["screw"]["starts"] = int(round(groups["screw"]["starts"]))
-        axis = Axis(**a)
-        profile = MoveProfile(**groups["profile"])
-        inst = Installation(**groups["installation"])
-        screw = Screw(**groups["screw"])
-        motor = Motor(**groups["motor"]) if groups["motor"] else None
-        req = Requirements(**groups["requirements"])
+        if "starts" in groups["screw"]:           # a whole number (checked above)
+            groups["screw"]["starts"] = int(groups["screw"]["starts"])
+        try:
+            axis = Axis(**a)
+            profile = MoveProfile(**groups["profile"])
+            inst = Installation(**groups["installation"])
+            screw = Screw(**groups["screw"])
+            motor = Motor(**groups["motor"]) if groups["motor"] else None
+            req = Requirements(**groups["requirements"])
+        except InputError as err:               # a rule between inputs: name the cell
+            where = cells.get(err.parameter, ws.title)
+            raise InputError(where, err.value, err.allowed) from None
         out.append((title, us.name, selection, Design(axis, profile, screw, inst, motor, req)))
     return out
 
