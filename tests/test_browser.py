@@ -407,3 +407,60 @@ def test_the_review_report_prints_without_cut_off_tables(browser, tmp_path):
             assert 1 <= pages <= 6, (name, pages)
     finally:
         page.close()
+
+
+# --- side by side (issue 8) -----------------------------------------------------------------
+
+def _pick_compare(page, slot, rank):
+    """Choose rank ``rank`` (or '—' for None) in 07's drop-down ``slot`` ('compare A')."""
+    select = page.locator(".ls-compare-pick", has_text=slot).locator("select").first
+    options = select.locator("option").all_inner_texts()
+    # the widget shows the spaces of an option as no-break spaces
+    label = "—" if rank is None else next(o for o in options
+                                          if o.replace("\xa0", " ").startswith(f"{rank}. "))
+    select.select_option(label=label)
+
+
+def test_07_compares_two_picked_candidates_side_by_side(voila, page):
+    """Pick ranks 2 and 12 in Voilà: the side-by-side table shows both, every check of each
+    with the library's numbers, the failing one's rows flagged; the ranking the page shows is
+    the command line's (each screw once, the same ranks), and nothing wraps at 1366 px."""
+    open_notebook(page, voila("07_sizing"))
+    page.wait_for_selector(".ls-compare table", timeout=60_000)
+    _pick_compare(page, "compare A", 2)
+    _pick_compare(page, "compare B", 12)
+    _pick_compare(page, "compare C", None)
+    page.wait_for_function(
+        """() => { const h = [...document.querySelectorAll('.ls-compare th.cand')]
+                   .map(t => t.innerText); return h.length == 2 && h[0].startsWith('2. ')
+                   && h[1].startsWith('12. '); }""", timeout=60_000)
+    case = load_case(ROOT / "data" / "cases" / "thk_transfer.toml")
+    sel = select_axis(case.axis())
+    order = sel.order()
+    heads = page.locator(".ls-compare th.cand").all_inner_texts()
+    for head, rank in zip(heads, (2, 12)):
+        i = order[rank - 1]
+        assert sel.screws[sel.screw_index[i]].designation in head
+    text = page.locator(".ls-compare").first.inner_text()
+    rep = sel.report(order[11])
+    assert not rep.passed and "FAIL" in text and "≠" in text
+    for c in rep.checks:
+        assert c.name in text
+    # the ranking on the page is the command line's: each screw once, the same ranks
+    cli = subprocess.run([sys.executable, "-m", "leadscrew", "select", str(
+        ROOT / "data" / "cases" / "thk_transfer.toml"), "--top", "30"], capture_output=True,
+        text=True, check=True, cwd=ROOT).stdout
+    listed = [re.match(r"(\d+)\s+(.+?)\s+ball\s", ln) for ln in cli.splitlines()]
+    listed = [(m.group(1), m.group(2)) for m in listed if m]
+    rows = page.evaluate("""() => [...document.querySelectorAll('.ls-candidates tr')].slice(1)
+        .map(r => [...r.cells].slice(0, 2).map(c => c.innerText.trim()))""")
+    assert listed and [tuple(r) for r in rows[:len(listed)]] == listed
+    assert len({d for _, d in rows}) == len(rows)
+    # readable at 1366 px: no table wider than the page, no number cell on two lines
+    fit = page.evaluate("""() => ({
+        width: document.documentElement.scrollWidth,
+        right: Math.max(...[...document.querySelectorAll('.ls-candidates table, .ls-compare table')]
+                        .map(t => t.getBoundingClientRect().right)),
+        tall: [...document.querySelectorAll('.ls-candidates td, .ls-compare td')]
+              .filter(td => td.getBoundingClientRect().height > 30).map(td => td.innerText)})""")
+    assert fit["width"] <= 1366 and fit["right"] <= 1366 and fit["tall"] == []

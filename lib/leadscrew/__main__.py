@@ -147,31 +147,13 @@ def _percent(fraction):
     return f"{100 * fraction:+.1f} %" if math.isfinite(fraction) else ""
 
 
-def selection_summary(result, unique=True):
-    """The line that heads a ranking (the command line and notebook 07 print the same):
-    how many candidates were screened and passed, how many screws that is, the minimum
-    margin in force and how many fall below it (``unique``: the ranking lists each screw
-    once)."""
-    need = result.required_margin
-    text = f"{result.count} candidates screened, {result.passed_count} pass"
-    if need > 0:
-        text += f" with a margin of at least {_percent(need)}"
-    text += (f" ({result.passed_screws} of {result.screw_count} screws, "
-             + ("each ranked once on its best mounting)" if unique else
-                "each on every mounting screened)"))
-    below = int(result.below_minimum.sum())
-    if need > 0 and below:
-        text += f"; {below} below the minimum margin"
-    return text
-
-
 def _select(case, names, top, units, show_all, out, min_margin=None):
     import pandas as pd
     from .selection import candidate_table
     for name in names:
         result, shown = candidate_table(case.axis(name), top, units, show_all,
                                         unique=not show_all, min_margin=min_margin)
-        print(f"{_title(case, name)}: {selection_summary(result, not show_all)}", file=out)
+        print(f"{_title(case, name)}: {result.summary(unique=not show_all)}", file=out)
         if shown.empty:
             print("no candidate passes every check" + (" with the minimum margin"
                                                        if result.required_margin > 0 else "")

@@ -333,6 +333,23 @@ class SelectionResult:
         frame.index = pd.RangeIndex(1, len(frame) + 1, name="rank")
         return frame
 
+    def summary(self, unique=True):
+        """The line that heads a ranking (``python -m leadscrew select`` and notebook 07 show
+        the same): how many candidates were screened and pass, how many screws that is, the
+        minimum margin in force and how many fall below it (``unique``: the ranking lists each
+        screw once, else every mounting)."""
+        need = self.required_margin
+        text = f"{self.count} candidates screened, {self.passed_count} pass"
+        if need > 0:
+            text += f" with a margin of at least {100 * need:+.1f} %"
+        text += (f" ({self.passed_screws} of {self.screw_count} screws, "
+                 + ("each ranked once on its best mounting)" if unique else
+                    "each on every mounting screened)"))
+        below = int(self.below_minimum.sum())
+        if need > 0 and below:
+            text += f"; {below} {BELOW_MINIMUM}"
+        return text
+
     def rejections(self, unique=False):
         """How many candidates each check rejects (``unique``: how many screws, each judged
         on its best mounting), the most first; equal counts by name."""

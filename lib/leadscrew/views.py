@@ -46,7 +46,8 @@ from .drive import Motor
 from .errors import InputError
 from .export import export_axes
 from .motion import Axis, MoveProfile
-from .selection import CHECKS, select_axis
+from .selection import BELOW_MINIMUM, CHECKS, select_axis
+from .compare import compare_reports
 from .sizing import Installation, Requirements, Screw
 from .units import INCH, N, deg, in_s, inch, lbf, lbf_in, mm, rpm, um, unit_system
 from . import review
@@ -187,10 +188,12 @@ def render_table(rows, units, highlight=None, caption=""):
     return "".join(out)
 
 
-def render_frame(frame, caption="", status=(), percent=(), chosen=None, index=True):
+def render_frame(frame, caption="", status=(), percent=(), chosen=None, index=True,
+                 number=None):
     """A DataFrame as an HTML table in the style of :func:`render_table`.
 
-    Numbers are shown by :func:`fmt`; columns named in ``percent`` as signed percentages;
+    Numbers are shown by ``number`` (default :func:`fmt`); columns named in ``percent`` as
+    signed percentages;
     boolean columns named in ``status`` as coloured PASS/FAIL; the row whose index label is
     ``chosen`` is shaded.
     """
@@ -213,7 +216,7 @@ def render_frame(frame, caption="", status=(), percent=(), chosen=None, index=Tr
                 cells.append(f"<td class='num'>{_percent(v)}</td>")
             elif isinstance(v, (int, float, np.integer, np.floating)) and \
                     not isinstance(v, (bool, np.bool_)):
-                cells.append(f"<td class='num'>{fmt(v)}</td>")
+                cells.append(f"<td class='num'>{(number or fmt)(v)}</td>")
             else:
                 cells.append(f"<td>{html.escape(str(v))}</td>")
         cls = " class='chosen'" if chosen is not None and label == chosen else ""
@@ -2163,6 +2166,87 @@ def _pairs_text(pairs):
     return "; ".join(b if b == v else f"{b} / {v}" for b, v in pairs)
 
 
+def sig4(x):
+    """A number for a projector: 4 significant figures, thousands grouped (170,285 ->
+    '170,300'); :func:`fmt` otherwise (engineering notation from a million)."""
+    if x is None or isinstance(x, str):
+        return "" if x is None else x
+    x = float(x)
+    if math.isfinite(x) and 1000 <= abs(x) < 1e6:
+        digits = int(math.floor(math.log10(abs(x)))) + 1
+        return f"{round(x, 4 - digits):,.0f}"
+    return fmt(x)
+
+
+def _margin4(fraction):
+    """A margin as a signed percentage to 0.1 %, grouped from 1,000 % ('+1,135 %')."""
+    f = float(fraction)
+    return f"{100 * f:+,.0f} %" if math.isfinite(f) and abs(f) >= 10 else _percent(f)
+
+
+#: the candidates' ranking and the side-by-side table on a 1366 px projector: no wrapped number
+_WIDE_CSS = (
+    "<style>.ls-candidates td,.ls-candidates th,.ls-compare td{white-space:nowrap}"
+    ".ls-candidates th,.ls-compare th{white-space:normal;vertical-align:bottom}"
+    ".ls-table.ls-cmp{min-width:0}"
+    ".ls-table.ls-cmp th.cand{text-align:center;border-left:3px solid #fff}"
+    ".ls-table.ls-cmp th.cand small{font-weight:normal;display:block}"
+    ".ls-table.ls-cmp td.first{border-left:3px solid #34495e}"
+    ".ls-table.ls-cmp td.gov{background:#fff3b0;font-weight:bold}"
+    ".ls-table.ls-cmp td.best{color:#0b5e1a;font-weight:bold;background:#dff3e3}"
+    ".ls-table.ls-cmp tr.differ td.check{background:#ffe0b2;font-weight:bold}"
+    ".ls-table.ls-cmp td.none{color:#999;text-align:center}"
+    ".ls-cmp-note{font:13px sans-serif;color:#333;padding:2px 0 6px}</style>")
+
+
+def render_comparison(cmp, subtitles=()):
+    """A :class:`~leadscrew.compare.Comparison` as an HTML table: one row per check, for each
+    candidate its value, limit, margin and result; the governing check of each candidate
+    shaded, the best margin of a row in bold green (▲), rows whose verdicts differ flagged ≠
+    in the check column. ``subtitles``: a line under each candidate's title."""
+    n = len(cmp.candidates)
+    out = [_TABLE_CSS, _WIDE_CSS, "<table class='ls-table ls-cmp'>",
+           "<caption>Side by side: every check of each candidate</caption>",
+           "<tr><th rowspan='2'>check</th><th rowspan='2'>unit</th>"]
+    for k, c in enumerate(cmp.candidates):
+        sub = subtitles[k] if k < len(subtitles) else ""
+        verdict = "PASS" if c.passed else "FAIL"
+        gov = f"{verdict}, governing {c.governing} {_percent(c.margin)}" if c.governing \
+            else verdict
+        out.append(f"<th class='cand' colspan='4'>{html.escape(c.title)}<small>"
+                   f"{html.escape(sub)}{'<br>' if sub else ''}{html.escape(gov)}</small></th>")
+    out.append("</tr><tr>" + "<th>value</th><th>limit</th><th>margin</th><th>result</th>" * n
+               + "</tr>")
+    for r in cmp.rows:
+        differ = r.verdicts_differ
+        mark = "≠ " if differ else ""
+        cells = [f"<td class='check'>{mark}{html.escape(r.name)}</td>",
+                 f"<td>{html.escape(r.unit)}</td>"]
+        for c in r.cells:
+            if c is None:
+                cells.append("<td class='none first' colspan='4'>not checked</td>")
+                continue
+            g = " gov" if c.governing else ""
+            limit = "" if c.limit is None else ("≤ " if r.sense == "max" else "≥ ") + \
+                sig4(c.limit)
+            margin = "" if c.margin is None else _margin4(c.margin) + (" ▲" if c.best else "")
+            result = "" if c.passed is None else ("PASS" if c.passed else "FAIL")
+            rc = "pass" if c.passed else "fail" if c.passed is False else ""
+            value = c.value if isinstance(c.value, str) else sig4(c.value)
+            cells += [f"<td class='num first{g}'>{html.escape(value)}</td>",
+                      f"<td class='num{g}'>{html.escape(limit)}</td>",
+                      f"<td class='num{g}{' best' if c.best else ''}'>{margin}</td>",
+                      f"<td class='{rc}{g}'>{result}{' ◀' if c.governing else ''}</td>"]
+        out.append(f"<tr class='{'differ' if differ else ''}'>" + "".join(cells) + "</tr>")
+    out.append("</table>")
+    differ = [r.name for r in cmp.differing]
+    out.append("<div class='ls-cmp-note'>◀ shaded: the governing check of each candidate; "
+               "▲ bold green: the best margin of the row; ≠ the verdicts differ"
+               + (f" ({html.escape(', '.join(differ))})" if differ else " (in no row)")
+               + ".</div>")
+    return "".join(out)
+
+
 class SizingView(SectionView):
     """A case from requirements to a purchase: edit the main inputs, screen the catalogues,
     choose a candidate, see its sizing sheet and export the workbook (notebook 07).
@@ -2200,6 +2284,17 @@ class SizingView(SectionView):
                                          "main")
         self.candidate = ChoiceControl("candidate", "candidate to size", [("—", -1)], -1)
         self.candidate.input.layout.width = "760px"
+        #: two or three candidates side by side (-1: none); they start on ranks 1 and 2
+        self.compare_choices = [ChoiceControl(f"compare_{k}", f"compare {k}", [("—", -1)], -1)
+                                for k in "ABC"]
+        for ch in self.compare_choices:
+            ch.widget.add_class("ls-compare-pick")
+            ch.input.layout.width = "560px"
+            ch.name_label.layout.width = "110px"
+            ch.observe(self._compare_changed)
+        self.compare_table = widgets.HTML()
+        self.compare_table.add_class("ls-compare")
+        self._compare_keys = None    # the picks, by (designation, supports); None: ranks 1, 2
         self.candidates_table = widgets.HTML()
         self.candidates_table.add_class("ls-candidates")
         self.phase_table = widgets.HTML()
@@ -2271,6 +2366,8 @@ class SizingView(SectionView):
                                + [(SUPPORT_LABELS[c], c) for c in supports.SUPPORT_CASES],
                                "case"))
         self.add(ChoiceControl("kinds", "screw kinds screened", _KIND_OPTIONS, "case"))
+        self.add(NumberControl("min_margin", "minimum margin to pass", "percent", 0.0, 0.0,
+                               1.0, {"inch": 1, "metric": 1}, u))
         for name in ("supports", "kinds"):
             self.controls[name].input.layout.width = "440px"
         self._set_from_case()
@@ -2289,7 +2386,7 @@ class SizingView(SectionView):
                       acceleration=prof.accel, ramp_time=prof.ramp if prof.ramp_time is None
                       else prof.ramp_time, dwell=prof.dwell_time,
                       life_hours=req.life_hours or 0.0, buckling_length=inst.buckling_length,
-                      speed_span=inst.speed_span)
+                      speed_span=inst.speed_span, min_margin=sel.min_margin)
         for name, v in values.items():
             c[name].value = v
         c["ramp_by"].value = "acceleration" if prof.ramp_time is None else "ramp_time"
@@ -2364,7 +2461,7 @@ class SizingView(SectionView):
                 self._set_axis_options()
                 self.set_units(self.case.units, update=False)    # the file's units first
                 self._set_from_case()
-                self._pick = None
+                self._pick = self._compare_keys = None
             finally:
                 self._quiet = False
             self.update()
@@ -2376,7 +2473,7 @@ class SizingView(SectionView):
             self._quiet = True
             try:
                 self._set_from_case()
-                self._pick = None
+                self._pick = self._compare_keys = None
             finally:
                 self._quiet = False
             self.update()
@@ -2404,6 +2501,7 @@ class SizingView(SectionView):
             sel = replace(sel, supports=((x["supports"], x["supports"]),))
         if x["kinds"] != "case":
             sel = replace(sel, kinds=x["kinds"])
+        sel = replace(sel, min_margin=x["min_margin"])
         req = replace(ax.requirements, life_hours=x["life_hours"] or None)
         return replace(ax, axis=replace(ax.axis, mass=x["mass"]), profile=profile,
                        installation=inst, requirements=req, selection=sel)
@@ -2412,13 +2510,24 @@ class SizingView(SectionView):
         return (sel.screws[int(sel.screw_index[i])].designation,
                 str(sel.buckling_supports[i]), str(sel.speed_supports[i]))
 
+    def _find(self, sel, order, key):
+        """The ranked candidate of pick ``key``: the same screw on the same mounting, else the
+        same screw (on its best mounting now); None when the screw is not screened."""
+        if key is None:
+            return None
+        hit = next((int(i) for i in order if self._key(sel, i) == key), None)
+        if hit is None:
+            hit = next((int(i) for i in order if self._key(sel, i)[0] == key[0]), None)
+        return hit
+
     def compute(self, x):
         edited = self.edited_axis_case(x)
         sel = select_axis(edited)
         order = sel.order()
         chosen = int(order[0])
         if self._pick is not None:
-            chosen = next((int(i) for i in order if self._key(sel, i) == self._pick), chosen)
+            found = self._find(sel, order, self._pick)
+            chosen = chosen if found is None else found
         return {"axis_case": edited, "selection": sel, "order": order, "chosen": chosen,
                 "report": sel.report(chosen)}
 
@@ -2457,14 +2566,20 @@ class SizingView(SectionView):
 
     def draw(self, x, r):
         self._show_candidates(r)
+        self._show_compare(r)
         self._show_phases(r["report"])
         self._name_file(r)
 
     def _label(self, sel, i, rank):
         screw = sel.screws[int(sel.screw_index[i])]
         gov = sel.governing_margin[i]
-        verdict = (f"pass, governing {CHECKS[int(sel.governing[i])][0]} {_percent(gov)}"
-                   if sel.passed[i] else f"FAIL: {sel.rejected_by()[i]} {_percent(gov)}")
+        name = sel.governing_names[i]
+        if sel.passed[i]:
+            verdict = f"pass, governing {name} {_percent(gov)}"
+        elif sel.below_minimum[i]:
+            verdict = f"{BELOW_MINIMUM}: {name} {_percent(gov)}"
+        else:
+            verdict = f"FAIL: {sel.rejected_by()[i]} {_percent(gov)}"
         supp = _pairs_text([(str(sel.buckling_supports[i]), str(sel.speed_supports[i]))])
         return f"{rank}. {screw.designation} · {supp} · {verdict}"
 
@@ -2482,13 +2597,13 @@ class SizingView(SectionView):
             self._picking = False
         frame = self.candidates_frame(r)
         top = frame.loc[[ranks[i] for i in shown]]
-        counts = sel.rejections()
+        counts = sel.rejections(unique=True)
         why = ", ".join(f"{k} {v}" for k, v in counts.items())
-        cap = (f"{sel.count} candidates screened, {sel.passed_count} pass; the top "
-               f"{min(self.TOP, sel.count)} ranked (passing first, smallest screw first)"
-               + (f"; rejected by: {why}" if why else ""))
-        self.candidates_table.value = render_frame(
-            top, caption=cap, status=("passed",), percent=("margin",), chosen=ranks[chosen])
+        cap = (f"{sel.summary()}. The top {len(shown)} (passing first, smallest screw first)"
+               + (f"; screws rejected by: {why}" if why else ""))
+        self.candidates_table.value = _WIDE_CSS + render_frame(
+            top, caption=cap, status=("passed",), percent=("margin",), chosen=ranks[chosen],
+            number=sig4)
 
     def candidates_frame(self, r=None):
         """The ranked candidates (:meth:`SelectionResult.to_frame`) in the view's units,
@@ -2497,6 +2612,81 @@ class SizingView(SectionView):
         frame = r["selection"].to_frame(self.units.name)
         drop = [c for c in frame.columns if c.startswith(("buckling length", "speed span"))]
         return frame.drop(columns=drop)
+
+    # --- candidates side by side
+    def _short_label(self, sel, i, rank):
+        screw = sel.screws[int(sel.screw_index[i])]
+        supp = _pairs_text([(str(sel.buckling_supports[i]), str(sel.speed_supports[i]))])
+        return f"{rank}. {screw.designation} · {supp}"
+
+    def _show_compare(self, r):
+        sel, order, chosen = r["selection"], r["order"], r["chosen"]
+        ranks = {int(i): k + 1 for k, i in enumerate(order)}
+        if self._compare_keys is None:
+            self._compare_keys = [self._key(sel, int(i)) for i in order[:2]]
+        keys = (list(self._compare_keys) + [None] * 3)[:3]
+        picks = [self._find(sel, order, k) for k in keys]
+        shown = [int(i) for i in order[:self.TOP]]
+        shown += [i for i in [chosen] + picks if i is not None and i not in shown]
+        options = [("—", -1)] + [(self._short_label(sel, i, ranks[i]), i)
+                                 for i in sorted(shown, key=ranks.get)]
+        self._picking = True
+        try:
+            for ch, i in zip(self.compare_choices, picks):
+                ch.input.options = options
+                ch.value = -1 if i is None else i
+        finally:
+            self._picking = False
+        self._compare_keys = [None if i is None else self._key(sel, i) for i in picks]
+        self._render_compare(r)
+
+    def compare_picks(self):
+        """The candidates picked for the side-by-side table (indices into the selection), in
+        the order of the drop-downs, each once."""
+        out = []
+        for ch in self.compare_choices:
+            v = ch.value
+            if v is not None and v != -1 and int(v) not in out:
+                out.append(int(v))
+        return out
+
+    def comparison(self, r=None):
+        """The :class:`~leadscrew.compare.Comparison` of the picked candidates (their
+        :meth:`SelectionResult.report <leadscrew.selection.SelectionResult.report>`) in the
+        view's units; None with fewer than two picked."""
+        r = r or self.result
+        picks = self.compare_picks()
+        if len(picks) < 2:
+            return None
+        sel, order = r["selection"], r["order"]
+        ranks = {int(i): k + 1 for k, i in enumerate(order)}
+        reports = [r["report"] if i == r["chosen"] else sel.report(i) for i in picks]
+        titles = [f"{ranks[i]}. {sel.screws[int(sel.screw_index[i])].designation}"
+                  for i in picks]
+        return compare_reports(reports, titles, self.units)
+
+    def _compare_subtitles(self, r):
+        sel = r["selection"]
+        return [_pairs_text([(str(sel.buckling_supports[i]), str(sel.speed_supports[i]))])
+                for i in self.compare_picks()]
+
+    def _render_compare(self, r):
+        cmp = self.comparison(r)
+        if cmp is None:
+            self.compare_table.value = _TABLE_CSS + (
+                "<div class='ls-note'>Pick two or three candidates above to see every check "
+                "of each side by side.</div>")
+            return
+        self.compare_table.value = render_comparison(cmp, self._compare_subtitles(r))
+
+    def _compare_changed(self, change):
+        if self._picking or self.result is None:
+            return
+        with self.output:
+            sel, order = self.result["selection"], self.result["order"]
+            self._compare_keys = [None if ch.value in (None, -1) else self._key(sel, ch.value)
+                                  for ch in self.compare_choices]
+            self._render_compare(self.result)
 
     def _show_phases(self, rep):
         self.phase_table.value = render_frame(
@@ -2536,7 +2726,7 @@ class SizingView(SectionView):
     def candidates_report(self, n=5):
         """The first ``n`` ranked candidates as text, with the count."""
         sel, order = self.result["selection"], self.result["order"]
-        lines = [f"{sel.count} candidates, {sel.passed_count} pass"]
+        lines = [sel.summary()]
         for k, i in enumerate(order[:n]):
             lines.append(self._label(sel, int(i), k + 1))
         return "\n".join(lines)
@@ -2664,7 +2854,7 @@ class SizingView(SectionView):
                                                       "acceleration", "ramp_time", "dwell",
                                                       "life_hours")])
         mount = widgets.VBox([c[n].widget for n in ("buckling_length", "speed_span",
-                                                     "supports", "kinds")])
+                                                     "supports", "kinds", "min_margin")])
         return widgets.VBox([
             head("1 · The case and its requirements"),
             widgets.HBox([self.case_choice.widget, self.upload],
@@ -2676,7 +2866,9 @@ class SizingView(SectionView):
             self.message,
             head("2 · Candidates from the catalogues"),
             self.candidates_table, self.candidate.widget,
-            head("3 · The sizing sheet of the chosen screw"),
+            head("3 · Side by side: two or three candidates, check by check"),
+            widgets.VBox([ch.widget for ch in self.compare_choices]), self.compare_table,
+            head("4 · The sizing sheet of the chosen screw"),
             self.table, self.phase_table,
-            head("4 · Take it away: the workbook, the case file, the review report"),
+            head("5 · Take it away: the workbook, the case file, the review report"),
         ] + self._export_widgets() + [self.output])
