@@ -146,8 +146,16 @@ def _drag(preload, lead, kp):
 
 #: forward and backward efficiency a preload's drag coefficient is taken from when none is given
 PRELOAD_EFFICIENCIES = (0.9, 0.8)
-#: the drag coefficient K_p = 1/η1 − η2 of those efficiencies (HIWIN's range is 0.1-0.3)
-PRELOAD_TORQUE_COEFFICIENT = 1 / PRELOAD_EFFICIENCIES[0] - PRELOAD_EFFICIENCIES[1]
+
+
+@formula
+def _preload_coefficient(efficiency, back_efficiency):
+    """HIWIN's preload drag coefficient K_p = 1/η1 − η2 of a screw's own efficiencies."""
+    return 1 / efficiency - back_efficiency
+
+
+#: the drag coefficient of those default efficiencies (HIWIN's range is 0.1-0.3)
+PRELOAD_TORQUE_COEFFICIENT = _preload_coefficient(*PRELOAD_EFFICIENCIES)
 
 
 @checks.guarded
@@ -186,8 +194,10 @@ def preload_drag_torque(preload, lead, torque_coefficient=None, *,
     l = checks.positive("lead", lead, "m")
     if torque_coefficient is None:
         e1 = checks.fraction("efficiency", efficiency)
-        e2 = checks.fraction("back_efficiency", back_efficiency)
-        torque_coefficient = 1 / e1 - e2
+        e2 = checks.finite("back_efficiency", back_efficiency)
+        if e2 > 1:
+            raise InputError("back_efficiency", e2, "must be <= 1")
+        torque_coefficient = _preload_coefficient(e1, e2)
     kp = checks.positive("torque_coefficient", torque_coefficient)
     return _drag(F, l, kp)
 

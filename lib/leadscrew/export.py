@@ -33,7 +33,7 @@ from openpyxl.worksheet.datavalidation import DataValidation
 
 from . import schema
 from .schema import field_of as schema_field
-from .backlash import (FLANKS, PRELOAD_TORQUE_COEFFICIENT, _drag, _effective_backlash,
+from .backlash import (FLANKS, _drag, _effective_backlash, _preload_coefficient,
                        _flank_sign, preload_methods)
 from .cases import _section_dict
 from .data import materials, table as _table
@@ -710,19 +710,6 @@ class _Axis:
             Expr(f'{i("screw.efficiency")}<>""'), I("screw.efficiency"),
             where(Expr(f'{i("screw.kind")}="ball"'), ball, thread)).text, "ratio",
             rep["efficiency"].text)
-        self.q(ws, "preload_torque", "=" + where(
-            Expr(f"{i('screw.preload')}>0"),
-            _drag.expr(preload=I("screw.preload"), lead=I("screw.lead"),
-                           kp=PRELOAD_TORQUE_COEFFICIENT), 0).text, "torque", rep["preload_torque"].text)
-        self.sub(ws, "Holding, backlash, stiffness")
-        moving = ph("direction") ** 2          # 1 on a moving phase, 0 on a dwell
-        self.q(ws, "flank_sign", _flank_sign.excel(forces=ph("force"), moving=moving), "ratio",
-               "+1 / -1: every moving-phase force keeps one flank; 0: the load reverses")
-        self.q(ws, "flank_held", "=CHOOSE(" + (E("flank_sign") + 2).text + "," + ",".join(
-            f'"{f}"' for f in FLANKS) + ")", "text", rep["flank_held"].text)
-        self.q(ws, "backlash_effective", _effective_backlash.excel(
-            flank_sign=E("flank_sign"), backlash=I("screw.backlash")), "small_length",
-            "backlash the axis sees (0 when the load keeps one flank)")
         ball_back = _ball_backward.expr(
             lead=I("screw.lead"), ball_center_diameter=I("screw.ball_center_diameter"),
             friction=friction)
@@ -736,6 +723,21 @@ class _Axis:
             where(Expr(f'{i("screw.kind")}="ball"'), ball_back, thread_back)).text, "ratio",
             "backward efficiency η2 (given, or from the lead angle and friction; <= 0: "
             "self-locking)")
+        self.q(ws, "preload_torque", "=" + where(
+            Expr(f"{i('screw.preload')}>0"),
+            _drag.expr(preload=I("screw.preload"), lead=I("screw.lead"),
+                       kp=_preload_coefficient.expr(efficiency=E("efficiency"),
+                                                    back_efficiency=E("back_efficiency"))),
+            0).text, "torque", rep["preload_torque"].text)
+        self.sub(ws, "Holding, backlash, stiffness")
+        moving = ph("direction") ** 2          # 1 on a moving phase, 0 on a dwell
+        self.q(ws, "flank_sign", _flank_sign.excel(forces=ph("force"), moving=moving), "ratio",
+               "+1 / -1: every moving-phase force keeps one flank; 0: the load reverses")
+        self.q(ws, "flank_held", "=CHOOSE(" + (E("flank_sign") + 2).text + "," + ",".join(
+            f'"{f}"' for f in FLANKS) + ")", "text", rep["flank_held"].text)
+        self.q(ws, "backlash_effective", _effective_backlash.excel(
+            flank_sign=E("flank_sign"), backlash=I("screw.backlash")), "small_length",
+            "backlash the axis sees (0 when the load keeps one flank)")
         if "self_locking" in rep:
             self.q(ws, "self_locking", where(E("back_efficiency") <= 0, "yes", "no"), "text",
                    rep["self_locking"].text)

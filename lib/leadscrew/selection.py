@@ -544,7 +544,9 @@ def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=Non
         Js_s = np.array([s.inertia if s.inertia is not None else
                          cylinder_inertia(s.nominal_diameter, s.length, m["density"])
                          for s, m in zip(screws, mats)])
-        Tp_s = np.array([preload_drag_torque(s.preload, s.lead) if s.preload > 0 else 0.0
+        Tp_s = np.array([preload_drag_torque(s.preload, s.lead, efficiency=s.forward_efficiency,
+                                             back_efficiency=s.backward_efficiency)
+                         if s.preload > 0 else 0.0
                          for s in screws])
         i, eg = motor.gear_ratio, motor.gear_efficiency
         J_load = _inertia_at_motor(motor.coupling_inertia, Js_s[si], ax.axis.mass, lead, i)

@@ -513,7 +513,10 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
             cks.append(Check("nut_rating", "nut load rating", peak, screw.nut_rating, "max",
                              "force", screw.nut_material or "nut rating"))
 
-    preload_T = preload_drag_torque(screw.preload, l) if screw.preload > 0 else 0.0
+    # HIWIN's K_p = 1/η1 − η2 of this screw's own efficiencies
+    preload_T = preload_drag_torque(screw.preload, l, efficiency=screw.forward_efficiency,
+                                    back_efficiency=screw.backward_efficiency) \
+        if screw.preload > 0 else 0.0
     put("preload_torque", preload_T, "torque", "preload drag torque")
 
     vertical = axis.orientation != "horizontal"
