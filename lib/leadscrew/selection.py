@@ -50,7 +50,7 @@ from .life import equivalent_load, life_hours, life_revolutions, mean_speed
 from .motion import phases
 from .resolution import linear_resolution
 from . import margins
-from .sizing import Installation, _phase_screw_speed, check_fits
+from .sizing import CHECK_DECLARATIONS, Installation, _phase_screw_speed, check_fits
 from .speed import _allowable, _loaded_whirl, _screw_speed, critical_speed_article, \
     critical_speed_beam, dn_speed_limit
 from .stiffness import shaft_stiffness
@@ -64,24 +64,14 @@ __all__ = ["CHECKS", "CHECK_NAMES", "BELOW_MINIMUM", "check_name", "SelectionRes
            "select_axis", "catalogue_candidates", "candidate_table"]
 
 #: The checks of the screen, in the order of :func:`leadscrew.sizing.size_axis` (a ball screw
-#: has dn_limit ... preload, a thread nut_rating in their place), with their sense.
-CHECKS = (("buckling", "max"), ("root_section", "max"), ("critical_speed", "max"),
-          ("dn_limit", "max"), ("static_safety", "min"), ("life", "min"), ("preload", "max"),
-          ("nut_rating", "max"), ("backlash", "max"), ("accuracy", "max"),
-          ("peak_torque", "max"), ("rms_torque", "max"), ("motor_speed", "max"),
-          ("inertia_ratio", "max"), ("resolution", "max"))
+#: has dn_limit ... preload, a thread nut_rating in their place), with their sense: every
+#: check the report declares (sizing.CHECK_DECLARATIONS) that has a limit to screen against
+#: (the brake torque to hold is information, not a check of the screen).
+CHECKS = tuple((key, sense) for key, _, sense in CHECK_DECLARATIONS if key != "holding")
 _KEYS = tuple(k for k, _ in CHECKS)
-#: The human name of each check, as the sizing report names it (``Check.name`` of
-#: :func:`leadscrew.sizing.size_axis`; ``tests/test_selection.py`` holds the two equal). The
-#: ranking, its tables and the views show these, never the keys.
-CHECK_NAMES = {"buckling": "column buckling", "root_section": "root section stress",
-               "critical_speed": "critical speed", "dn_limit": "ball nut DN limit",
-               "static_safety": "static safety factor", "life": "rating life",
-               "preload": "preload within limit", "nut_rating": "nut load rating",
-               "holding": "brake torque to hold", "backlash": "backlash (effective)",
-               "accuracy": "positioning accuracy", "peak_torque": "motor peak torque",
-               "rms_torque": "motor RMS torque", "motor_speed": "motor speed",
-               "inertia_ratio": "inertia ratio", "resolution": "resolution"}
+#: The human name of each check, as the sizing report names it: the ranking, its tables and
+#: the views show these, never the keys.
+CHECK_NAMES = {key: name for key, name, _ in CHECK_DECLARATIONS}
 _NAMES = tuple(CHECK_NAMES[k] for k in _KEYS)
 #: what a candidate that passes every check, but by less than the minimum margin, is called
 BELOW_MINIMUM = "below the minimum margin"

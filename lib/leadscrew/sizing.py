@@ -220,6 +220,31 @@ class Requirements:
         reliability_factor(self.reliability)           # one of the tabulated reliabilities
 
 
+#: Every check a sizing can have, in the report's order: (key, name, sense). 'max': the
+#: value must not exceed the limit; 'min': it must reach it. The report builds its checks from
+#: here (:func:`declared_check`); the screen (``selection.CHECKS``, ``CHECK_NAMES``) and the
+#: workbook's Checks sheet take their keys, names and senses from the report.
+CHECK_DECLARATIONS = (
+    ("buckling", "column buckling", "max"),
+    ("root_section", "root section stress", "max"),
+    ("critical_speed", "critical speed", "max"),
+    ("dn_limit", "ball nut DN limit", "max"),
+    ("static_safety", "static safety factor", "min"),
+    ("life", "rating life", "min"),
+    ("preload", "preload within limit", "max"),
+    ("nut_rating", "nut load rating", "max"),
+    ("holding", "brake torque to hold", "max"),
+    ("backlash", "backlash (effective)", "max"),
+    ("accuracy", "positioning accuracy", "max"),
+    ("peak_torque", "motor peak torque", "max"),
+    ("rms_torque", "motor RMS torque", "max"),
+    ("motor_speed", "motor speed", "max"),
+    ("inertia_ratio", "inertia ratio", "max"),
+    ("resolution", "resolution", "max"),
+)
+_DECLARED = {key: (name, sense) for key, name, sense in CHECK_DECLARATIONS}
+
+
 @dataclass(frozen=True)
 class Check:
     """One check: ``value`` against ``limit``; ``sense`` 'max' means value must not exceed the
@@ -241,6 +266,13 @@ class Check:
     @property
     def passed(self):
         return passes(self.margin)
+
+
+def declared_check(key, value, limit, kind, source=""):
+    """The :class:`Check` ``key`` of :data:`CHECK_DECLARATIONS` (its name and sense from
+    there) of ``value`` against ``limit``."""
+    name, sense = _DECLARED[key]
+    return Check(key, name, value, limit, sense, kind, source)
 
 
 class Quantity(NamedTuple):
@@ -440,12 +472,12 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
 
     Pb, Nc = _span_loads(screw, inst, req)
     put("buckling_load", Pb, "force", "permissible compressive load (buckling, with safety)")
-    cks.append(Check("buckling", "column buckling", peak, Pb, "max", "force",
+    cks.append(declared_check("buckling", peak, Pb, "force",
                      f"{inst.form} form, {inst.convention} factors, "
                      f"{end_supports(inst.buckling_supports)}, S = {inst.buckling_safety:g}"))
     P2 = put("root_section_load", root_section_load(screw.root_diameter, req.allowable_stress),
              "force", "permissible load of the root section")
-    cks.append(Check("root_section", "root section stress", peak, P2, "max", "force",
+    cks.append(declared_check("root_section", peak, P2, "force",
                      f"σ = {req.allowable_stress / 1e6:g} MPa"))
     put("critical_speed", Nc, "speed", "first critical speed (no margin)")
     N_ok = put("allowable_speed", _allowable(Nc, inst.speed_margin), "speed", "critical speed × margin")
@@ -474,16 +506,16 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
                      f"{peak:.4g} N, {end_supports(inst.speed_supports)}")
         else:
             basis += f" (axial load not applied: {why})"
-    cks.append(Check("critical_speed", "critical speed", w_max, N_ok, "max", "speed", basis))
+    cks.append(declared_check("critical_speed", w_max, N_ok, "speed", basis))
 
     if screw.kind == "ball":
         dn = put("dn_speed", dn_speed_limit(screw.ball_center_diameter, screw.dn_limit), "speed",
                  "ball recirculation (DN) speed limit")
-        cks.append(Check("dn_limit", "ball nut DN limit", w_max, dn, "max", "speed",
+        cks.append(declared_check("dn_limit", w_max, dn, "speed",
                          f"DN = {screw.dn_limit:g} mm·rpm"))
         fs = put("static_safety", static_safety_factor(screw.static_rating, peak), "ratio",
                  "static safety factor C0a / Fmax")
-        cks.append(Check("static_safety", "static safety factor", fs, req.static_safety, "min",
+        cks.append(declared_check("static_safety", fs, req.static_safety,
                          "ratio", "THK: >= 2 smooth, >= 5 with impact"))
         put("required_static_rating", _required_static_rating(peak, req.static_safety), "force",
             "static rating the required static safety needs")
@@ -498,19 +530,19 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
         Lh = put("life_hours", life_hours(L, n_mean), "hours", "rating life in hours")
         put("life_distance", life_distance(L, l), "distance", "rating life as travel")
         if req.life_hours is not None:
-            cks.append(Check("life", "rating life", Lh, req.life_hours, "min", "hours",
+            cks.append(declared_check("life", Lh, req.life_hours, "hours",
                              f"ISO 3408-5, fw = {req.load_factor:g}"))
             put("required_dynamic_rating",
                 required_dynamic_rating(Fm, _revolutions_in(req.life_hours, n_mean),
                                         req.load_factor, req.reliability),
                 "force", "dynamic rating the required life needs")
         if screw.preload > 0:
-            cks.append(Check("preload", "preload within limit", screw.preload,
-                             preload_limit(screw.dynamic_rating, screw.preload_method), "max",
+            cks.append(declared_check("preload", screw.preload,
+                             preload_limit(screw.dynamic_rating, screw.preload_method),
                              "force", screw.preload_method))
     else:
         if screw.nut_rating is not None:
-            cks.append(Check("nut_rating", "nut load rating", peak, screw.nut_rating, "max",
+            cks.append(declared_check("nut_rating", peak, screw.nut_rating,
                              "force", screw.nut_material or "nut rating"))
 
     # HIWIN's K_p = 1/η1 − η2 of this screw's own efficiencies
@@ -531,12 +563,12 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
         weight = _axis_weight(axis.mass, axis.angle)
         Th = put("holding_torque", holding_torque(weight, l, screw.backward_efficiency), "torque",
                  "brake torque to hold the load at the screw")
-        cks.append(Check("holding", "brake torque to hold", Th, None, "max", "torque",
+        cks.append(declared_check("holding", Th, None, "torque",
                          "self-locking" if locks else "back-drives: a brake is needed"))
 
     if req.backlash is not None:
         effective = _effective_backlash(_flank_sign(F, moving), screw.backlash)
-        cks.append(Check("backlash", "backlash (effective)", effective, req.backlash, "max",
+        cks.append(declared_check("backlash", effective, req.backlash,
                          "small_length", "load keeps one flank" if held != "none"
                          else "load reverses on the nut"))
 
@@ -564,7 +596,7 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
         worst = put("positioning_error", budget.summary()["accuracy (worst case)"],
                     "small_length", "worst-case positioning error over the stroke, "
                     "|lead| + |thermal| + |elastic|")
-        cks.append(Check("accuracy", "positioning accuracy", worst, req.accuracy, "max",
+        cks.append(declared_check("accuracy", worst, req.accuracy,
                          "small_length", f"class {screw.accuracy_grade}, ΔT = {req.delta_t:g} K"))
 
     drive = None
@@ -585,22 +617,21 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
         put("peak_power", drive.peak_power, "power", "peak motor power")
         put("inertia_ratio", drive.inertia_ratio, "ratio", "load / rotor inertia")
         if motor.peak_torque is not None:
-            cks.append(Check("peak_torque", "motor peak torque", drive.peak_torque,
-                             motor.peak_torque, "max", "torque", ""))
+            cks.append(declared_check("peak_torque", drive.peak_torque,
+                             motor.peak_torque, "torque", ""))
         if motor.rated_torque is not None:
-            cks.append(Check("rms_torque", "motor RMS torque", drive.rms_torque,
-                             motor.rated_torque, "max", "torque", ""))
+            cks.append(declared_check("rms_torque", drive.rms_torque,
+                             motor.rated_torque, "torque", ""))
         if motor.max_speed is not None:
-            cks.append(Check("motor_speed", "motor speed", drive.max_speed, motor.max_speed,
-                             "max", "speed", ""))
+            cks.append(declared_check("motor_speed", drive.max_speed, motor.max_speed, "speed", ""))
         if motor.rotor_inertia > 0:
-            cks.append(Check("inertia_ratio", "inertia ratio", drive.inertia_ratio,
-                             motor.inertia_ratio_limit, "max", "ratio", ""))
+            cks.append(declared_check("inertia_ratio", drive.inertia_ratio,
+                             motor.inertia_ratio_limit, "ratio", ""))
         if req.resolution is not None and motor.counts_per_rev is not None:
             res = put("resolution", linear_resolution(l, motor.counts_per_rev, motor.microsteps,
                                                       motor.gear_ratio),
                       "small_length", "linear resolution per count")
-            cks.append(Check("resolution", "resolution", res, req.resolution, "max",
+            cks.append(declared_check("resolution", res, req.resolution,
                              "small_length", ""))
         wind = windup_lost_motion(drive.peak_torque * motor.gear_ratio, screw.length,
                                   screw.root_diameter, l,
