@@ -488,3 +488,15 @@ def test_a_replaced_slider_and_the_browser_snap_cannot_change_an_input():
     assert [(r.quantity, r.value) for r in v.table_rows()] == before
     d.slider.value = 0.80                         # a real move: five steps
     assert d.value == pytest.approx(0.80 * inch)
+
+
+def test_an_engine_refusal_speaks_in_the_controls_label_and_units():
+    """An engine's InputError names its own parameter in SI ('axial_force: got 88964.4 N');
+    the view shows the control's label and every number of that quantity in display units."""
+    v = views.ReadersLetterView(units="inch")
+    force = v.controls["axial_force"]
+    force.value = force.hi
+    assert v.error.startswith("axial force (+ compression, − tension): got 20,000 lbf")
+    assert " N" not in v.error and "lbf, must be below the buckling load" in v.error
+    v.unit_toggle.value = "metric"
+    assert v.error.startswith("axial force (+ compression, − tension): got 88,964 N")

@@ -49,7 +49,7 @@ from .motion import Axis, MoveProfile
 from .selection import BELOW_MINIMUM, CHECKS, select_axis
 from .compare import compare_reports
 from .sizing import Installation, Requirements, Screw
-from .units import INCH, N, deg, in_s, inch, lbf, lbf_in, mm, rpm, um, unit_system
+from .units import INCH, UNIT_SYSTEMS, N, deg, in_s, inch, lbf, lbf_in, mm, rpm, um, unit_system
 from . import review
 from .cases import AxisCase, Case, loads_case
 
@@ -1069,8 +1069,8 @@ class SectionView:
             x = self.read_inputs()
             r = self.compute(x)
         except InputError as err:
-            self.error = str(err)
-            self.message.value = _message(html.escape(str(err)) + " — the "
+            self.error = self.shown_error(err)
+            self.message.value = _message(html.escape(self.error) + " — the "
                                           + self.kept_text + " still show the last valid input.")
             return False
         self.error = None
@@ -1085,6 +1085,30 @@ class SectionView:
 
     #: what an input error leaves on screen (for its message)
     kept_text = "table and plot"
+
+    def shown_error(self, err):
+        """The message of an engine's :class:`InputError` as the user sees the input: the
+        control's label for the engine's parameter name, its value and any number in its unit
+        in the displayed units ('peak thrust: got 500 lbf, must be below the buckling load
+        0.63 lbf', not 'axial_force: got 2224.11 N ...')."""
+        c = self.controls.get(getattr(err, "parameter", None))
+        if c is None:
+            c = next((x for x in self.controls.values()
+                      if getattr(x, "engine_name", None) == err.parameter), None)
+        value = err.value
+        if not isinstance(c, NumberControl) or isinstance(value, bool) or \
+                not isinstance(value, (int, float)):
+            return str(err)
+        si = UNIT_SYSTEMS["SI"].label(c.kind)
+        unit = self.units.label(c.kind)
+
+        def shown(number):
+            return f"{fmt(self.units.to_display(number, c.kind))} {unit}".rstrip()
+        allowed = err.allowed
+        if si:
+            allowed = re.sub(rf"([-+]?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?) {re.escape(si)}(?!\w)",
+                             lambda m: shown(float(m.group(1))), allowed)
+        return f"{c.label}: got {shown(float(value))}, {allowed}"
 
     def render_rows(self, rows):
         return render_table(rows, self.units)
