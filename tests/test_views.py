@@ -404,7 +404,7 @@ def test_sizing_view_bad_input_shows_a_message():
     v = views.SizingView(case=example("thk_transfer.toml"))
     before = v.table.value
     v.controls["ramp_time"].value = 2.0          # 1 m/s x 2 s is more than the 1 m stroke
-    assert v.error.startswith("ramp_time: got 2.0 s, is too long")
+    assert v.error.startswith("ramp time: got 2 s, is too long")
     assert "⚠" in v.message.value and v.table.value == before
     v.exporter.button.click()
     assert v.exporter.error.startswith("ramp_time")
