@@ -58,7 +58,7 @@ from . import checks, schema, units as U
 from .backlash import preload_methods
 from .data import data_dir, materials, table
 from .drive import Motor
-from .errors import InputError, Shown
+from .errors import InputError, Shown, show_value
 from .life import EQUIVALENT_LOAD_METHODS
 from .motion import ORIENTATIONS, PHASE_NAMES, Axis, MoveProfile
 from .sizing import FORMS, SCREW_KINDS, Design, Installation, Requirements, Screw, size_axis
@@ -83,9 +83,7 @@ class CaseError(InputError):
 
 
 def _shown(value):
-    if isinstance(value, str):
-        return Shown(repr(value))
-    return Shown(repr(value) if isinstance(value, float) else str(value))
+    return Shown(show_value(value))
 
 
 # --- units ------------------------------------------------------------------------------------
@@ -624,6 +622,11 @@ def _screw(source, path, raw, inst):
     try:
         base = catalogue_screw(designation, length, nut_material=values.get("nut_material"))
     except InputError as e:
+        # the designation's own error, or one of a value given with it (a length of 0 mm)
+        param = "designation" if e.parameter == "designation" else str(e.parameter)
+        if param == "length" and "length" in raw:
+            raise CaseError(source, f"{_origin(raw, 'length', path)}.length", raw["length"],
+                            e.allowed) from None
         raise CaseError(source, f"{_origin(raw, 'designation', path)}.designation", designation,
                         e.allowed) from None
     try:

@@ -8,7 +8,7 @@ and what is allowed::
     lead: got 0.0 m, must be a finite number > 0
 """
 
-__all__ = ["LeadScrewError", "InputError", "UnknownNameError"]
+__all__ = ["LeadScrewError", "InputError", "UnknownNameError", "Shown", "show_value"]
 
 
 class LeadScrewError(Exception):
@@ -32,7 +32,7 @@ class InputError(ValueError, LeadScrewError):
         self.parameter = parameter
         self.value = value
         self.allowed = allowed
-        shown = _show(value)
+        shown = show_value(value)
         if unit:
             shown = f"{shown} {unit}"
         super().__init__(f"{parameter}: got {shown}, {allowed}")
@@ -51,12 +51,17 @@ class Shown(str):
     """Text already formatted for an error message (shown as is, without quotes)."""
 
 
-def _show(value):
+def show_value(value):
     """Short, readable text for a bad value (arrays show their first offender)."""
     if isinstance(value, Shown):
         return str(value)
     if isinstance(value, float):
         return repr(value)
-    if isinstance(value, str):
-        return repr(value)
-    return str(value)
+    text = repr(value) if isinstance(value, str) else str(value)
+    if len(text) > _LONGEST:          # a 2 MB value is not echoed in full
+        text = f"{text[:_LONGEST - 20]}… ({len(text):,} characters)"
+    return text
+
+
+#: the longest bad value an error message repeats
+_LONGEST = 120
