@@ -35,6 +35,7 @@ The candidates of the catalogue screen (``screws`` not given) are built as follo
     True
 """
 
+import functools
 import math
 from dataclasses import dataclass, field, replace
 
@@ -170,12 +171,13 @@ class SelectionResult:
         pass)."""
         return int(np.unique(self.screw_index[self.passed]).size)
 
-    @property
+    # computed once per result (the margins do not change after the screen)
+    @functools.cached_property
     def governing(self):
         m = np.where(np.isnan(self.margins), np.inf, self.margins)
         return np.argmin(m, axis=1)
 
-    @property
+    @functools.cached_property
     def governing_margin(self):
         m = np.where(np.isnan(self.margins), np.inf, self.margins)
         return m[np.arange(m.shape[0]), self.governing]
@@ -539,16 +541,18 @@ def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=Non
                          if s.preload > 0 else 0.0
                          for s in screws])
         i, eg = motor.gear_ratio, motor.gear_efficiency
-        J_load = _inertia_at_motor(motor.coupling_inertia, Js_s[si], ax.axis.mass, lead, i)
-        J_tot = _total_inertia(motor.rotor_inertia, J_load)
+        # the drive depends on the screw only (not on its mounting): once per screw
+        lead_s = np.array([s.lead for s in screws])
+        J_load_s = _inertia_at_motor(motor.coupling_inertia, Js_s, ax.axis.mass, lead_s, i)
+        J_load = J_load_s[si]
+        J_tot_s = _total_inertia(motor.rotor_inertia, J_load_s)
         eta2_s = np.array([s.backward_efficiency for s in screws])
         physical = 1.0 if req.torque_model == "physical" else 0.0
-        T = _phase_torque(F[None, :], ax.axis.mass, acc[None, :], direc[None, :],
-                          lead[:, None], eta_s[si][:, None], eta2_s[si][:, None],
-                          Tp_s[si][:, None], inst.bearing_torque, i, eg, J_tot[:, None],
-                          physical)
-        T_peak = np.max(np.abs(T), axis=1)
-        T_rms = np.sqrt(np.sum(T**2 * t[None, :], axis=1) / np.sum(t))
+        T_s = _phase_torque(F[None, :], ax.axis.mass, acc[None, :], direc[None, :],
+                            lead_s[:, None], eta_s[:, None], eta2_s[:, None], Tp_s[:, None],
+                            inst.bearing_torque, i, eg, J_tot_s[:, None], physical)
+        T_peak = np.max(np.abs(T_s), axis=1)[si]
+        T_rms = np.sqrt(np.sum(T_s**2 * t[None, :], axis=1) / np.sum(t))[si]
         w_motor = _motor_speed(vmax, lead, i)
         values.update(peak_torque=T_peak, rms_torque=T_rms, max_motor_speed=w_motor)
         if motor.peak_torque is not None:
