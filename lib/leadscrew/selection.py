@@ -103,8 +103,19 @@ def catalogue_candidates(selection, length):
 
     Returns ``(screws, max_lengths)``: a tuple of :class:`~leadscrew.sizing.Screw` of
     ``length`` [m] (material and DN value from the selection) and an array of the longest shaft
-    each maker lists (NaN: not listed).
+    each maker lists (NaN: not listed). The same settings give the same (immutable) screws, so
+    they are built once: a view that screens again on every slider move reuses them.
     """
+    try:
+        hash(selection)
+    except TypeError:                       # a hand-made Selection holding a list
+        return _catalogue_candidates.__wrapped__(selection, float(length))
+    screws, limits = _catalogue_candidates(selection, float(length))
+    return screws, limits.copy()
+
+
+@functools.lru_cache(maxsize=32)
+def _catalogue_candidates(selection, length):
     screws, limits = [], []
     for e in catalogue(selection.nut_materials, selection.friction):
         if e.kind not in selection.kinds:
