@@ -2568,7 +2568,14 @@ class SizingView(SectionView):
                 note=inst.buckling_supports),
             Row("span between bearings", inst.speed_span, "length", role="input",
                 note=inst.speed_supports),
+            Row("end-fixity factors", inst.convention_used, "", role="input",
+                note=f"{inst.form} form (convention {inst.convention!r})"),
         ]
+        if "torque_model" in rep.quantities:
+            model = rep.quantities["torque_model"].value
+            rows.append(Row("drive torque model", model, "", role="input",
+                            note="power flow, both efficiencies" if model == "physical"
+                            else "THK's catalogue procedure"))
         for key, label in (("peak_force", "peak axial force"),
                            ("rms_force", "RMS axial force"),
                            ("max_screw_speed", "top screw speed")):
