@@ -51,6 +51,7 @@ from .compare import compare_reports
 from .sizing import Installation, Requirements, Screw
 from .units import INCH, UNIT_SYSTEMS, N, deg, in_s, inch, lbf, lbf_in, mm, rpm, um, unit_system
 from . import review
+from .review import number
 from .cases import AxisCase, Case, loads_case
 
 __all__ = ["Row", "fmt", "render_table", "text_table", "render_png", "NumberControl",
@@ -74,25 +75,9 @@ UNIT_OPTIONS = [("inch-pound", "inch"), ("metric", "metric")]
 # formatting and the results table
 
 def fmt(x, sig=4):
-    """A number at engineering precision: 4 significant digits, thousands separated."""
-    if x is None:
-        return ""
-    x = float(x)
-    if not math.isfinite(x):
-        return "—"
-    if x == 0:
-        return "0"
-    a = abs(x)
-    if a >= 1e6:                     # engineering notation: 29.00e6
-        e3 = 3 * int(math.floor(math.log10(a) / 3))
-        m = x / 10**e3
-        decimals = max(sig - len(str(int(abs(m)))), 0)
-        return f"{m:.{decimals}f}e{e3}"
-    if a < 1e-4:
-        return f"{x:.{sig - 1}e}"
-    if a >= 1000:
-        return f"{x:,.0f}"
-    return f"{x:.{sig}g}"
+    """A number at engineering precision: 4 significant digits, thousands separated; the one
+    number format of the views and the review report (:func:`leadscrew.review.number`)."""
+    return number(x, sig)
 
 
 def _round_display(x):
