@@ -405,3 +405,11 @@ def test_a_case_path_that_is_no_case_file_is_refused_without_reading_it(tmp_path
                       (big, "bytes")):
         with pytest.raises(CaseError, match=why):
             load_case(path)
+
+
+def test_selection_settings_are_checked():
+    """[selection] top = 0 said 'no candidate passes' while 22 did: it is refused."""
+    text = (CASES / "thk_transfer.toml").read_text().replace("[selection]",
+                                                             "[selection]\ntop = 0")
+    with pytest.raises(InputError, match=r"selection.top: got 0, must be a whole number >= 1"):
+        loads_case(text, source="thk.toml")

@@ -330,6 +330,13 @@ class Selection:
     def __post_init__(self):
         object.__setattr__(self, "min_margin", checks.non_negative("min_margin",
                                                                    self.min_margin))
+        if isinstance(self.top, bool) or not isinstance(self.top, int) or self.top < 1:
+            raise InputError("top", self.top, "must be a whole number >= 1 (how many "
+                             "candidates to list)")
+        checks.non_negative("friction", self.friction)
+        checks.positive("dn_limit", self.dn_limit, "mm·rpm")
+        if self.length is not None:
+            schema.field_of("screw", "length").check(self.length, "length")
 
 
 @dataclass(frozen=True)
