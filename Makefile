@@ -34,7 +34,7 @@ sheet: $(STAMP)
 	$(BIN)/python -m leadscrew export data/cases/thk_transfer.toml -o out/thk_transfer.xlsx --force
 
 bench: $(STAMP)
-	$(BIN)/python benchmarks/run.py
+	$(BIN)/python benchmarks/run.py $(BENCH_ARGS)
 
 clean:
 	rm -rf $(VENV) out .pytest_cache .hypothesis
