@@ -500,3 +500,24 @@ def test_an_engine_refusal_speaks_in_the_controls_label_and_units():
     assert " N" not in v.error and "lbf, must be below the buckling load" in v.error
     v.unit_toggle.value = "metric"
     assert v.error.startswith("axial force (+ compression, − tension): got 88,964 N")
+
+
+@pytest.mark.parametrize("cls", [views.ThrustView, views.SpeedView, views.ResolutionView])
+def test_a_toggle_there_and_back_reuses_the_plot_only_for_the_same_inputs(cls):
+    """The plot's static background of a unit system is reused when the toggle comes back to
+    it with the same inputs (the same PNG, no full redraw), never after an input changed."""
+    v = cls(units="inch")
+    inch_png = v.image.value
+    v.unit_toggle.value = "metric"
+    draws = v.blitter.full_draws
+    v.unit_toggle.value = "inch"
+    assert v.image.value == inch_png and v.blitter.full_draws == draws
+    name, c = next((n, c) for n, c in v.controls.items() if isinstance(c, views.NumberControl))
+    c.value = c.raw() * 1.05
+    v.unit_toggle.value = "metric"
+    draws = v.blitter.full_draws
+    v.unit_toggle.value = "inch"
+    assert v.blitter.full_draws == draws + 1          # drawn again for the new inputs
+    fresh = cls(units="inch")
+    fresh.controls[name].value = c.raw()
+    assert v.image.value == fresh.image.value

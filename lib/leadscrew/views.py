@@ -290,6 +290,9 @@ class Blitter:
     The cache is redrawn whenever ``key`` (axis limits, labels, units ...) changes.
     """
 
+    #: how many static backgrounds are kept (a unit toggle goes back and forth between two)
+    KEEP = 4
+
     def __init__(self, figure, animated):
         self.figure = figure
         self.animated = list(animated)
@@ -297,6 +300,7 @@ class Blitter:
             a.set_animated(True)
         self._key = None
         self._background = None
+        self._cache = {}
         self.full_draws = 0
 
     def static_key(self):
@@ -304,14 +308,25 @@ class Blitter:
                       ax.get_title(), ax.get_xscale(), ax.get_yscale())
                      for ax in self.figure.axes)
 
-    def render(self, extra_key=()):
+    def render(self, extra_key=(), state=None):
+        """Draw and encode the figure. ``state`` (hashable: the inputs) lets a background drawn
+        earlier for the same inputs be reused when the key comes back (a unit toggle there and
+        back), never one drawn for other inputs."""
         canvas = self.figure.canvas
         key = (self.static_key(), extra_key)
         if key != self._key or self._background is None:
-            canvas.draw()
-            self._background = canvas.copy_from_bbox(self.figure.bbox)
+            cached = self._cache.get(key)
+            if cached is not None and state is not None and cached[1] == state:
+                self._background = cached[0]
+                canvas.restore_region(self._background)
+            else:
+                canvas.draw()
+                self._background = canvas.copy_from_bbox(self.figure.bbox)
+                self._cache[key] = (self._background, state)
+                while len(self._cache) > self.KEEP:
+                    self._cache.pop(next(iter(self._cache)))
+                self.full_draws += 1
             self._key = key
-            self.full_draws += 1
         else:
             canvas.restore_region(self._background)
         for a in self.animated:
@@ -1065,7 +1080,9 @@ class SectionView:
         self.table.value = self.render_rows(self._rows)
         self.draw(x, r)
         if self.blitter is not None:
-            self.image.value = self.blitter.render(self.units.name)
+            state = tuple(sorted((k, v if isinstance(v, (str, float, int)) else repr(v))
+                                 for k, v in x.items()))
+            self.image.value = self.blitter.render(self.units.name, state=state)
         return True
 
     #: what an input error leaves on screen (for its message)
