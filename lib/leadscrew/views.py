@@ -370,12 +370,14 @@ class NumberControl:
     :meth:`si` as an :class:`InputError`, so the view can say what is wrong.
 
     The SI value is the control's one state: the slider and the text box only show it. Python
-    never changes a slider once it is shown (a browser clamps and snaps a slider whose min, max,
-    step or value change, and sends the result back, late, as if the user had moved it): a new
-    unit system, a new range or a value set from Python (typed in the box, loaded from a case)
-    builds a new slider with its whole state at once and closes the old one, so no value of an
-    old slider can come back. A slider's own messages are the user's only when they move it by
-    at least half a step from where it last stood (less is the browser snapping it to its grid).
+    never changes the grid (min, max, step) of a slider, nor the value of one that is shown (a
+    browser clamps and snaps a slider whose min, max, step or value change, and sends the result
+    back, late, as if the user had moved it): a new range or a value set from Python (typed in
+    the box, loaded from a case) builds a new slider with its whole state at once and closes the
+    old one. A unit toggle hides the slider of the old system and shows the other system's (kept
+    hidden since the last toggle, its value set while it is hidden; built anew when there is
+    none). Only the shown slider's messages are listened to, and only when they move it by at
+    least half a step from where it last stood (less is the browser snapping it to its grid).
     """
 
     def __init__(self, name, label, kind, value, lo, hi, steps, units=INCH):
@@ -389,6 +391,8 @@ class NumberControl:
         self._disabled = False
         self._syncing = False
         self.slider = None
+        self._slider_units = self._slider_grid = None
+        self._kept = {}         # unit system -> (hidden slider, its grid), for a toggle back
         self.text = widgets.FloatText(layout=widgets.Layout(width="95px"))
         self.unit_label = widgets.HTML(layout=widgets.Layout(width="60px"))
         self.name_label = widgets.HTML(layout=widgets.Layout(width="230px"))
@@ -415,16 +419,48 @@ class NumberControl:
         smin, smax, _ = self._grid()
         return min(max(self._display(self._si), smin), smax)
 
-    def _show(self, text=True):
-        """Show the SI value in the current units: a new slider, the text box, the labels."""
-        smin, smax, step = self._grid()
-        slider = widgets.FloatSlider(min=smin, max=smax, step=step,
-                                     value=self._slider_position(), readout=False,
-                                     continuous_update=True, disabled=self._disabled,
-                                     layout=widgets.Layout(width="230px"))
-        slider.observe(self._from_slider, names="value")
+    def _show(self, text=True, toggle=False):
+        """Show the SI value in the current units: the slider, the text box, the labels.
+
+        A new slider is built, except on a unit ``toggle`` back to a system whose slider is
+        kept hidden with the same grid: that one is shown again (at the value's position) and
+        the one of the other system is kept hidden, so a toggle there and back builds no
+        widgets. Any other change (a value set from Python, a new range) builds a new slider
+        and drops the kept ones."""
+        grid, position = self._grid(), self._slider_position()
+        slider = None
+        kept = self._kept.pop(self.units.name, None)
+        if toggle and kept is not None and kept[1] == grid:
+            slider = kept[0]
+            self._syncing = True
+            try:
+                if slider.value != position:
+                    slider.value = position
+                slider.disabled = self._disabled
+            finally:
+                self._syncing = False
+            slider.layout.display = ""
+        elif kept is not None:
+            self._drop(kept[0])
+        if slider is None:
+            slider = widgets.FloatSlider(min=grid[0], max=grid[1], step=grid[2],
+                                         value=position, readout=False,
+                                         continuous_update=True, disabled=self._disabled,
+                                         layout=widgets.Layout(width="230px"))
+            slider.observe(self._from_slider, names="value")
         self._slider_at = slider.value
-        old, self.slider = self.slider, slider
+        old, old_units, old_grid = self.slider, self._slider_units, self._slider_grid
+        self.slider, self._slider_units, self._slider_grid = slider, self.units.name, grid
+        if old is not None and old is not slider:
+            if toggle:                          # kept, hidden, for the way back
+                old.layout.display = "none"
+                self._kept[old_units] = (old, old_grid)
+            else:
+                self._drop(old)
+        if not toggle:
+            for units, (other, _) in list(self._kept.items()):
+                self._drop(other)
+                del self._kept[units]
         unit = self.units.label(self.kind)
         if text:
             self._syncing = True
@@ -434,10 +470,15 @@ class NumberControl:
                 self._syncing = False
         self.unit_label.value = html.escape(unit)
         self.name_label.value = html.escape(f"{self.label}" + (f" [{unit}]" if unit else ""))
-        self.widget.children = [self.name_label, slider, self.text, self.unit_label]
-        if old is not None:
-            old.unobserve(self._from_slider, names="value")
-            old.close()
+        sliders = {self._slider_units: slider, **{u: k[0] for u, k in self._kept.items()}}
+        children = [self.name_label] + [sliders[u] for u in sorted(sliders)] + \
+            [self.text, self.unit_label]
+        if list(self.widget.children) != children:
+            self.widget.children = children
+
+    def _drop(self, slider):
+        slider.unobserve(self._from_slider, names="value")
+        slider.close()
 
     # --- what the user does
     def _from_slider(self, change):
@@ -489,7 +530,7 @@ class NumberControl:
         units = unit_system(units)
         if units is not self.units:
             self.units = units
-            self._show()
+            self._show(toggle=True)
 
     @property
     def disabled(self):
