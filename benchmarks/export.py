@@ -18,7 +18,7 @@ from openpyxl import Workbook, load_workbook
 from leadscrew.cases import load_case
 from leadscrew.data import data_dir
 from leadscrew.export import export_case
-from leadscrew.selection import select_axis
+from leadscrew.selection import screen
 
 REPEAT = 5
 
@@ -38,7 +38,7 @@ def main():
     candidates = {}
     for name, ax in case.axes.items():
         try:
-            candidates[name] = select_axis(ax).to_frame(case.units).head(20)
+            candidates[name] = screen(ax).to_frame(case.units).head(20)
         except Exception as exc:          # selection is another module: report, go on
             print(f"selection of axis {name} failed ({exc}); exporting without it")
     t_select = time.perf_counter() - t

@@ -22,7 +22,7 @@ import pytest
 
 from conftest import needs_program
 from leadscrew.cases import load_case, parse_quantity
-from leadscrew.selection import select_axis
+from leadscrew.selection import screen
 from leadscrew.units import unit_system
 
 pytestmark = pytest.mark.slow
@@ -271,7 +271,7 @@ def test_case_switch_in_07_shows_the_file_and_the_command_line_screen(voila, pag
     m = re.search(r"(\d+) candidates screened, (\d+) pass", cli)
     caption = re.search(r"(\d+) candidates screened, (\d+) pass", state["tables"][0])
     assert caption is not None and caption.groups() == m.groups()
-    result = select_axis(case.axis(next(iter(case.axes))))
+    result = screen(case.axis(next(iter(case.axes))))
     best = result.screws[int(result.screw_index[result.order()[0]])].designation
     assert best in state["tables"][0]
 
@@ -435,7 +435,7 @@ def test_07_compares_two_picked_candidates_side_by_side(voila, page):
                    .map(t => t.innerText); return h.length == 2 && h[0].startsWith('2. ')
                    && h[1].startsWith('12. '); }""", timeout=60_000)
     case = load_case(ROOT / "data" / "cases" / "thk_transfer.toml")
-    sel = select_axis(case.axis())
+    sel = screen(case.axis())
     order = sel.order()
     heads = page.locator(".ls-compare th.cand").all_inner_texts()
     for head, rank in zip(heads, (2, 12)):

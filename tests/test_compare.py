@@ -9,7 +9,7 @@ import pytest
 from leadscrew.cases import example_cases, load_case
 from leadscrew.compare import compare_reports
 from leadscrew.data import data_dir
-from leadscrew.selection import select_axis
+from leadscrew.selection import screen
 from leadscrew.units import unit_system
 
 CASES = data_dir() / "cases"
@@ -17,7 +17,7 @@ CASES = data_dir() / "cases"
 
 @pytest.fixture(scope="module")
 def thk():
-    sel = select_axis(load_case(CASES / "thk_transfer.toml").axis())
+    sel = screen(load_case(CASES / "thk_transfer.toml").axis())
     return sel, [int(i) for i in sel.order()]
 
 
@@ -79,7 +79,7 @@ def test_rows_where_the_verdicts_differ_are_flagged(thk):
 
 
 def test_a_ball_screw_against_a_thread_leaves_the_other_kinds_checks_empty():
-    sel = select_axis(load_case(CASES / "article_acme.toml").axis())
+    sel = screen(load_case(CASES / "article_acme.toml").axis())
     order = [int(i) for i in sel.order()]
     ball = next((i for i in order if sel.screws[sel.screw_index[i]].kind == "ball"), None)
     thread = next((i for i in order if sel.screws[sel.screw_index[i]].kind != "ball"), None)

@@ -354,8 +354,8 @@ def test_an_uploaded_good_case_becomes_the_chosen_case_and_its_values_show():
     assert v.controls["stroke"].text.value == pytest.approx(7.5)
     assert v.controls["mass"].text.value == pytest.approx(3.0)          # 3 lb
     want = loads_case(text, source="my axis.toml")
-    from leadscrew.selection import select_axis
-    sel = select_axis(want.axis())
+    from leadscrew.selection import screen
+    sel = screen(want.axis())
     assert v.result["selection"].count == sel.count
     assert f"{sel.count} candidates screened, {sel.passed_count} pass" in \
         v.candidates_table.value

@@ -8,7 +8,7 @@ import pytest
 from leadscrew.cases import example_cases, load_case
 from leadscrew.data import data_dir
 from leadscrew.errors import InputError
-from leadscrew.selection import CHECKS, catalogue_candidates, screen, select_axis
+from leadscrew.selection import CHECKS, catalogue_candidates, screen
 from leadscrew.supports import SUPPORT_CASES, end_fixity_factor
 
 KEYS = [k for k, _ in CHECKS]
@@ -73,7 +73,7 @@ def _equals_size_axis(ax):
 
 def test_thk_case_ranks_and_rejects():
     ax = load_case(CASES / "thk_transfer.toml").axis()
-    result = select_axis(ax)
+    result = screen(ax)
     every = result.to_frame(unique=False)
     assert len(every) == result.count
     frame = result.to_frame()
@@ -92,7 +92,7 @@ def test_thk_case_ranks_and_rejects():
 
 def test_selection_settings_filter_kinds():
     ax = load_case(CASES / "teaching.toml").axis()
-    result = select_axis(ax)
+    result = screen(ax)
     kinds = {s.kind for s in result.screws}
     assert kinds == {"acme", "trapezoidal"}
     # two nut materials per thread
@@ -101,7 +101,7 @@ def test_selection_settings_filter_kinds():
 
 def test_by_screw_one_row_each():
     ax = load_case(CASES / "vertical_axis.toml").axis()
-    result = select_axis(ax)
+    result = screen(ax)
     rows = result.by_screw()
     assert rows["designation"].is_unique
     assert len(rows) == len(result.screws)
@@ -140,7 +140,7 @@ def test_the_cases_own_screw_is_screened_with_its_overrides():
     """Rank 1 of the THK case is its own WTF2040-2 as the case file gives it (1200 mm,
     THK's inertia, efficiency 0.9 ...): the numbers of ``python -m leadscrew report``."""
     ax = load_case(CASES / "thk_transfer.toml").axis()
-    result = select_axis(ax)
+    result = screen(ax)
     own = [s for s in result.screws if s.designation == ax.screw.designation]
     assert own == [ax.screw] and ax.screw.length == pytest.approx(1.2)
     frame = result.to_frame()
@@ -173,7 +173,7 @@ def _all_axes():
 
 @pytest.mark.parametrize("ax", list(_axes()))
 def test_the_ranking_lists_each_screw_once_on_its_best_mounting(ax):
-    result = select_axis(ax)
+    result = screen(ax)
     every, once = result.order(unique=False), result.order()
     assert sorted(every) == list(range(result.count))
     assert len(once) == result.screw_count
@@ -207,12 +207,12 @@ def test_a_passing_mounting_ranks_before_a_failing_one_and_ties_go_to_the_first_
     assert split >= 10
     # THK's own case: both mountings give WTF2040-2 the same margin; the first one screened
     # (the case's fixed-fixed / fixed-supported) is the one ranked
-    result = select_axis(ax)
+    result = screen(ax)
     first = result.order()[0]
     assert result.screws[result.screw_index[first]].designation == "THK WTF2040-2"
     assert (result.buckling_supports[first], result.speed_supports[first]) == \
         ("fixed-fixed", "fixed-supported")
-    again = select_axis(ax)
+    again = screen(ax)
     assert np.array_equal(again.order(), result.order())
     assert np.array_equal(again.order(unique=False), result.order(unique=False))
 
@@ -220,7 +220,7 @@ def test_a_passing_mounting_ranks_before_a_failing_one_and_ties_go_to_the_first_
 def test_a_minimum_margin_turns_thin_passes_into_below_the_minimum_margin():
     from leadscrew.selection import BELOW_MINIMUM
     ax = load_case(CASES / "thk_transfer.toml").axis()
-    base = select_axis(ax)
+    base = screen(ax)
     assert base.required_margin == 0 and not base.below_minimum.any()
     need = replace(base, min_margin=0.1)
     gm = base.governing_margin
@@ -247,7 +247,7 @@ def test_min_margin_from_the_case_file_and_its_checks():
     text = (CASES / "thk_transfer.toml").read_text() + "min_margin = 0.1\n"
     ax = loads_case(text, source="t.toml").axis()
     assert ax.selection.min_margin == 0.1
-    result = select_axis(ax)
+    result = screen(ax)
     assert result.required_margin == 0.1
     assert result.passed_count == int((result.governing_margin >= 0.1).sum())
     for bad, says in (("-0.1", ">= 0"), ('"ten"', "number")):
@@ -276,7 +276,7 @@ def test_checks_are_named_as_the_report_names_them():
     assert len(seen) >= 10
     assert check_name("dn_limit") == "ball nut DN limit"
     assert check_name("catalogue length") == "catalogue length"
-    result = select_axis(load_case(CASES / "thk_transfer.toml").axis())
+    result = screen(load_case(CASES / "thk_transfer.toml").axis())
     frame = result.to_frame()
     assert set(frame["governing"]) <= set(CHECK_NAMES.values())
     assert not set(frame["rejected by"]) & (set(KEYS) - set(CHECK_NAMES.values()))

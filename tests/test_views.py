@@ -344,7 +344,7 @@ def example(name):
 def test_sizing_view_candidates_and_report_are_the_engines():
     from dataclasses import replace
     from leadscrew.cases import load_case
-    from leadscrew.selection import select_axis
+    from leadscrew.selection import screen
     from leadscrew.sizing import size_axis
     v = views.SizingView(case=example("thk_transfer.toml"))
     assert v.error is None and v.units.name == "metric"
@@ -354,7 +354,7 @@ def test_sizing_view_candidates_and_report_are_the_engines():
     # change a control: the screen and the report follow, equal to the engine's
     v.controls["mass"].value = 200.0
     edited = replace(ax, axis=replace(ax.axis, mass=200.0))
-    want = select_axis(edited)
+    want = screen(edited)
     got = v.result["selection"]
     assert got.count == want.count and got.passed_count == v.result["selection"].passed_count
     assert np.array_equal(np.nan_to_num(got.margins, nan=9), np.nan_to_num(want.margins, nan=9))

@@ -12,9 +12,9 @@ It only arranges what the reports computed: no number here is computed anew exce
 conversion to display units. ``leadscrew.views`` renders it as HTML.
 
     >>> from leadscrew.cases import load_case, example_cases
-    >>> from leadscrew.selection import select_axis
+    >>> from leadscrew.selection import screen
     >>> case = load_case([p for p in example_cases() if p.name == "thk_transfer.toml"][0])
-    >>> sel = select_axis(case.axis())
+    >>> sel = screen(case.axis())
     >>> first, second = sel.order()[:2]
     >>> cmp = compare_reports([sel.report(first), sel.report(second)])
     >>> [c.title for c in cmp.candidates]

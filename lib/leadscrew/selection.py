@@ -30,7 +30,7 @@ The candidates of the catalogue screen (``screws`` not given) are built as follo
 
     >>> from leadscrew.cases import load_case, example_cases
     >>> case = load_case([p for p in example_cases() if p.name == "thk_transfer.toml"][0])
-    >>> result = select_axis(case.axis())
+    >>> result = screen(case.axis())
     >>> result.count > 50 and result.passed_count > 0
     True
 """
@@ -62,7 +62,7 @@ from .thrust import ARTICLE_BUCKLING_CONSTANT, buckling_load_article, buckling_l
 from .units import unit_system
 
 __all__ = ["CHECKS", "CHECK_NAMES", "BELOW_MINIMUM", "check_name", "SelectionResult", "screen",
-           "select_axis", "catalogue_candidates", "candidate_table"]
+           "catalogue_candidates", "candidate_table"]
 
 #: The checks of the screen, in the order of :func:`leadscrew.sizing.size_axis` (a ball screw
 #: has dn_limit ... preload, a thread nut_rating in their place), with their sense: every
@@ -629,11 +629,6 @@ def _accuracy(out, screws, si, ax, d, Ls, E_s, alpha_s, peak):
     out[has] = _margin(worst[has], req.accuracy, "max")
 
 
-def select_axis(axis_case, **kwargs):
-    """:func:`screen` the catalogue for an axis of a case with its [selection] settings."""
-    return screen(axis_case, **kwargs)
-
-
 def candidate_table(axis_case, top=None, units="metric", show_all=False, unique=True,
                     min_margin=None):
     """The ranked candidates of an axis as ``python -m leadscrew select`` lists them.
@@ -656,7 +651,7 @@ def candidate_table(axis_case, top=None, units="metric", show_all=False, unique=
     if min_margin is not None:
         axis_case = replace(axis_case, selection=replace(axis_case.selection,
                                                          min_margin=min_margin))
-    result = select_axis(axis_case)
+    result = screen(axis_case)
     n = top if top is not None else axis_case.selection.top
     frame = result.to_frame(units, unique=unique)
     shown = frame if show_all else frame[frame["passed"]]

@@ -46,7 +46,7 @@ from .drive import Motor
 from .errors import InputError
 from .export import export_axes
 from .motion import Axis, MoveProfile
-from .selection import BELOW_MINIMUM, CHECKS, select_axis
+from .selection import BELOW_MINIMUM, CHECKS, screen
 from .compare import compare_reports
 from .sizing import Installation, Requirements, Screw
 from .units import INCH, UNIT_SYSTEMS, N, deg, in_s, inch, lbf, lbf_in, mm, rpm, um, unit_system
@@ -2321,7 +2321,7 @@ class SizingView(SectionView):
     ``case_choice`` picks a case file of ``data/cases`` (``axis_choice`` the axis of a machine
     case); ``controls`` edit its moving mass, stroke, speed, ramp, dwell, required life, spans,
     the end supports screened and the screw kinds. Each change runs
-    :func:`leadscrew.selection.select_axis` on the edited axis; ``candidates_table`` shows the
+    :func:`leadscrew.selection.screen` on the edited axis; ``candidates_table`` shows the
     ranked candidates (the top :attr:`TOP` and the count), ``candidate`` chooses one, and
     ``table`` / ``phase_table`` show its :func:`leadscrew.sizing.size_axis` report (the
     governing check marked). ``exporter`` writes the workbook with the candidates.
@@ -2589,7 +2589,7 @@ class SizingView(SectionView):
 
     def compute(self, x):
         edited = self.edited_axis_case(x)
-        sel = select_axis(edited)
+        sel = screen(edited)
         order = sel.order()
         chosen = int(order[0])
         if self._pick is not None:
