@@ -158,3 +158,56 @@ def test_every_case_file_field_refuses_each_bad_value_with_a_named_error():
     print("\ncase files, one bad field value per file:", dict(outcomes))
     assert outcomes["InputError"] > 500
     assert not wrong, "\n".join(wrong[:30])
+
+
+# --- hypothesis over the sizing API: whatever passes the input checks sizes to finite numbers
+from hypothesis import HealthCheck, event, given, settings, strategies as st  # noqa: E402
+
+from leadscrew.drive import Motor  # noqa: E402
+from leadscrew.motion import Axis, MoveProfile  # noqa: E402
+from leadscrew.sizing import Installation, Requirements, size_axis  # noqa: E402
+
+_wide = st.floats(allow_nan=True, allow_infinity=True)                 # any float at all
+
+
+def _value(lo, hi):
+    """Mostly a plausible value in [lo, hi], one time in twenty any float at all."""
+    return st.integers(0, 19).flatmap(
+        lambda k: _wide if k == 0 else st.floats(min_value=lo, max_value=hi))
+
+
+@settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(mass=_value(0.1, 500), stroke=_value(0.01, 1.0), speed=_value(0.001, 2.0),
+       accel=_value(0.1, 50), dwell=_value(0.0, 5.0), length=_value(1.0, 3.0),
+       span=_value(0.1, 1.0), buckling=_value(0.1, 1.0), lead=_value(0.001, 0.05),
+       root=_value(0.005, 0.02), friction=_value(0.0, 0.3), rotor=_value(1e-6, 1e-3),
+       life=_value(100, 1e5),
+       orientation=st.sampled_from(["horizontal", "vertical-up", "vertical-down"] * 3
+                                   + ["sideways"]),
+       model=st.sampled_from(["physical", "catalogue"] * 4 + ["thk"]))
+def test_whatever_passes_the_input_checks_sizes_to_finite_numbers(
+        mass, stroke, speed, accel, dwell, length, span, buckling, lead, root, friction, rotor,
+        life, orientation, model):
+    """Random values across the whole float range, nan and inf included, for every main
+    input of a sizing: either an InputError names the refused value, or every check of the
+    report has a finite value and margin."""
+    from leadscrew.cases import catalogue_screw
+    from dataclasses import replace
+    try:
+        screw = replace(catalogue_screw("1-5 ACME", 1.0), length=length, lead=lead,
+                        root_diameter=root, friction=friction)
+        rep = size_axis(Axis(mass, orientation=orientation),
+                        MoveProfile(stroke, speed, acceleration=accel, dwell=dwell), screw,
+                        Installation(buckling, span), Motor(rotor, rated_torque=1.0),
+                        Requirements(life_hours=life, torque_model=model))
+    except InputError as err:
+        assert str(err)
+        event("refused")
+        return
+    event("sized")
+    for c in rep.checks:
+        assert _finite(c.value), c
+        if c.limit is not None:
+            assert _finite(c.limit) and _finite(c.margin), c
+    for key, q in rep.quantities.items():
+        assert _finite(q.value), (key, q)
