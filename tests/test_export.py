@@ -20,7 +20,6 @@ from leadscrew.errors import InputError
 from leadscrew.export import (export_axes, export_case, read_case,
                               read_inputs)
 from leadscrew.sizing import size_axis
-from leadscrew.units import unit_system
 
 CASES = Path(data_dir()) / "cases"
 RECALC_PROFILE = """<?xml version="1.0" encoding="UTF-8"?>

@@ -14,7 +14,6 @@ import re
 from pathlib import Path
 
 import numpy as np
-import pytest
 
 from leadscrew.cases import loads_case
 from leadscrew.errors import InputError

@@ -4,11 +4,10 @@ from hypothesis import given, strategies as st
 
 from leadscrew import InputError
 from leadscrew.supports import SUPPORT_CASES, conventions
-from leadscrew.thrust import (
-    ARTICLE_BUCKLING_CONSTANT, acme_nut_rating, buckling_constant, buckling_load_article,
-    buckling_load_euler, drive_torque, drive_torque_article_text, modulus_from_buckling_constant,
-    root_section_load, static_safety_factor, thrust_from_torque, torque_budget,
-)
+from leadscrew.thrust import (acme_nut_rating, buckling_constant, buckling_load_article,
+                              buckling_load_euler, drive_torque, drive_torque_article_text,
+                              modulus_from_buckling_constant, root_section_load,
+                              static_safety_factor, thrust_from_torque, torque_budget)
 from leadscrew.units import inch, lbf, lbf_in, mm, psi
 
 lengths = st.floats(0.05, 5.0)

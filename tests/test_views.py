@@ -7,7 +7,7 @@ and compare.
 import numpy as np
 import pytest
 
-from leadscrew import accuracy, backlash, resolution, speed, supports, thrust, views
+from leadscrew import accuracy, backlash, resolution, speed, thrust, views
 from leadscrew.units import INCH, METRIC, inch, lbf, lbf_in, rpm, um
 
 ALL = list(views.VIEWS.values())

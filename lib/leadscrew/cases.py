@@ -55,14 +55,12 @@ from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 
 from . import checks, schema, units as U
-from .backlash import preload_methods
-from .data import data_dir, materials, table
+from .data import data_dir, table
 from .drive import Motor
 from .errors import InputError, Shown, show_value
-from .life import EQUIVALENT_LOAD_METHODS
-from .motion import ORIENTATIONS, PHASE_NAMES, Axis, MoveProfile
-from .sizing import FORMS, SCREW_KINDS, Design, Installation, Requirements, Screw, size_axis
-from .supports import SUPPORT_CASES, conventions, end_supports
+from .motion import PHASE_NAMES, Axis, MoveProfile
+from .sizing import SCREW_KINDS, Design, Installation, Requirements, Screw
+from .supports import SUPPORT_CASES, end_supports
 from .speed import DN_LIMIT
 from .thrust import nut_materials
 

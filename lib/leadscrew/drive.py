@@ -26,7 +26,7 @@ from .data import material
 from .errors import InputError
 from .formula import absolute, formula, largest, maximum, peak_abs, pi, where
 from .motion import _time_rms
-from .thrust import _torque, drive_torque
+from .thrust import _torque
 
 __all__ = ["load_inertia", "screw_inertia", "Motor", "DriveResult", "drive_torques",
            "TORQUE_MODELS"]

@@ -63,8 +63,9 @@ from .thrust import (ARTICLE_BUCKLING_CONSTANT, _root_load, _static_safety, colu
                      nut_materials,
                      euler_constant, permissible_column_load)
 from .stiffness import _in_series, _shaft
-from .threads import (ACME_HALF_ANGLE, BALL_FRICTION, TRAPEZOIDAL_HALF_ANGLE, _back_from_forward, _ball_backward,
-                      _ball_forward, _holding, _locks, _thread_backward, _thread_efficiency)
+from .threads import (ACME_HALF_ANGLE, BALL_FRICTION, TRAPEZOIDAL_HALF_ANGLE, _back_from_forward,
+                      _ball_backward, _ball_forward, _holding, _thread_backward,
+                      _thread_efficiency)
 from .units import UNIT_SYSTEMS, deg, unit_system
 
 __all__ = ["export_axes", "export_case", "read_inputs", "read_case", "INPUTS"]

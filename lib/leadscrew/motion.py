@@ -6,7 +6,7 @@ outbound direction. All values in SI units.
 """
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 

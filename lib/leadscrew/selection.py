@@ -36,7 +36,6 @@ The candidates of the catalogue screen (``screws`` not given) are built as follo
 """
 
 import functools
-import math
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -51,11 +50,11 @@ from .life import equivalent_load, life_hours, life_revolutions, mean_speed
 from .motion import phases
 from .resolution import linear_resolution
 from . import margins
-from .sizing import CHECK_DECLARATIONS, Installation, _phase_screw_speed, check_fits
+from .sizing import CHECK_DECLARATIONS, Installation, _phase_screw_speed
 from .speed import _allowable, _loaded_whirl, _screw_speed, critical_speed_article, \
     critical_speed_beam, dn_speed_limit
 from .stiffness import shaft_stiffness
-from .supports import DEFAULT_CONVENTION, SUPPORT_CASES, end_fixity_factor, end_supports
+from .supports import SUPPORT_CASES, end_fixity_factor, end_supports
 from .accuracy import lead_deviation
 from .thrust import ARTICLE_BUCKLING_CONSTANT, buckling_load_article, buckling_load_euler, \
     column_load, euler_constant, root_section_load, static_safety_factor
@@ -439,7 +438,6 @@ def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=Non
     moving = np.abs(direc)
 
     # --- per screw (a few hundred) ------------------------------------------------------------
-    S = len(screws)
     kind = np.array([s.kind for s in screws])
     ball = kind == "ball"
     col = lambda name, default=np.nan: np.array(

@@ -9,7 +9,7 @@ from .data import material
 from .errors import InputError
 from .formula import formula, minimum, pi, sqrt
 from .supports import DEFAULT_CONVENTION, end_fixity_factor
-from .units import inch, mm, rpm
+from .units import inch, rpm
 
 __all__ = [
     "ARTICLE_SPEED_CONSTANT", "SPEED_MARGIN", "screw_speed", "linear_speed",

@@ -14,7 +14,7 @@ import numpy as np
 from . import checks
 from .data import table
 from .errors import UnknownNameError
-from .formula import formula, maximum, pi, sqrt
+from .formula import formula, maximum, pi
 from .units import deg, inch, mm
 
 __all__ = ["ThreadGeometry", "acme_thread", "trapezoidal_thread", "thread_designations",

@@ -9,10 +9,9 @@ import numpy as np
 
 from . import checks
 from .data import material, table
-from .errors import InputError, UnknownNameError
 from .formula import absolute, formula, pi
 from .supports import DEFAULT_CONVENTION, end_fixity_factor
-from .units import inch, lbf, psi
+from .units import lbf, psi
 
 __all__ = [
     "ARTICLE_BUCKLING_CONSTANT", "buckling_load_article", "buckling_load_euler",

@@ -27,7 +27,6 @@ import datetime
 import html
 import io
 import math
-import os
 import re
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -46,7 +45,7 @@ from .drive import Motor
 from .errors import InputError
 from .export import export_axes
 from .motion import Axis, MoveProfile
-from .selection import BELOW_MINIMUM, CHECKS, screen
+from .selection import BELOW_MINIMUM, screen
 from .compare import compare_reports
 from .sizing import Installation, Requirements, Screw
 from .units import INCH, UNIT_SYSTEMS, N, deg, in_s, inch, lbf, lbf_in, mm, rpm, um, unit_system
@@ -2757,7 +2756,7 @@ class SizingView(SectionView):
         if self._picking or self.result is None:
             return
         with self.output:
-            sel, order = self.result["selection"], self.result["order"]
+            sel = self.result["selection"]
             self._compare_keys = [None if ch.value in (None, -1) else self._key(sel, ch.value)
                                   for ch in self.compare_choices]
             self._render_compare(self.result)
