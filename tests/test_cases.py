@@ -1,7 +1,5 @@
 """Case files: loading the examples, validation messages, the dump/load round trip."""
 
-import math
-
 import pytest
 
 from leadscrew.cases import (CaseError, catalogue, catalogue_screw, catalogue_screws,
@@ -204,7 +202,7 @@ def test_unknown_field_suggests_close_match():
 
 def test_negative_mass():
     with pytest.raises(CaseError, match=r"t\.toml: axis\.mass: got '-80 kg', must be a finite "
-                                        r"number > 0"):
+                                        r"number >= 0.001"):
         loads_case(case_text(**{"axis.mass": 'mass = "-80 kg"'}), "t.toml")
 
 

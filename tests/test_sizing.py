@@ -9,11 +9,11 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings, strategies as st
+from hypothesis import given, settings, strategies as st
 
 from leadscrew import InputError
 from leadscrew.backlash import flank_held
-from leadscrew.drive import Motor, drive_torques, load_inertia
+from leadscrew.drive import Motor, drive_torques
 from leadscrew.life import equivalent_load, life_revolutions
 from leadscrew.motion import Axis, MoveProfile, phases
 from leadscrew.sizing import Installation, Requirements, Screw, size_axis
@@ -128,7 +128,7 @@ def test_vertical_axis_keeps_its_flank_below_1g(mass, stroke, speed, a_over_g):
 
 
 @pytest.mark.parametrize("build, message", [
-    (lambda: Axis(-5.0), r"mass: got -5.0 kg, must be a finite number > 0"),
+    (lambda: Axis(-5.0), r"mass: got -5.0 kg, must be a finite number >= 0.001"),
     (lambda: Axis(10, friction=-0.1), r"friction: got -0.1, must be a finite number >= 0"),
     (lambda: Axis(10, orientation="sideways"),
      r"orientation: got 'sideways', must be one of 'horizontal', 'vertical-up'"),
@@ -265,7 +265,7 @@ def test_axial_load_on_whirl_must_be_a_bool():
 
 
 def test_case_file_axial_load_on_whirl():
-    from leadscrew.cases import CaseError, dumps_case, load_case, loads_case
+    from leadscrew.cases import CaseError, dumps_case, loads_case
     from leadscrew.data import data_dir
     text = (data_dir() / "cases" / "thk_transfer.toml").read_text()
     on = loads_case(text.replace('form = "euler"', 'form = "euler"\naxial_load_on_whirl = true'))

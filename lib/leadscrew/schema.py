@@ -19,7 +19,7 @@ stay with the class that owns them.
     >>> validate("axis", {"mass": -80.0})
     Traceback (most recent call last):
     ...
-    leadscrew.errors.InputError: mass: got -80.0 kg, must be a finite number > 0 and <= 1e+06
+    leadscrew.errors.InputError: mass: got -80.0 kg, must be a finite number >= 0.001 and <= 1e+06
 """
 
 import math
@@ -146,7 +146,7 @@ def _f(group, name, kind, text, rule="positive", high=None, optional=False, choi
 _L = MAX_LENGTH
 #: every input, by group, in the order of the workbook's Inputs sheet
 FIELDS = (
-    _f("axis", "mass", "mass", "moving mass", high=1e6),
+    Field("axis", "mass", "mass", "moving mass (1 g to 1000 t)", low=1e-3, high=1e6),
     _f("axis", "orientation", None, "orientation", "choice", choices="orientations"),
     _f("axis", "incline", "angle", "incline of the outbound direction (inclined only)",
        "finite"),

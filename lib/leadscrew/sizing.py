@@ -8,12 +8,12 @@ check. Every number comes from the engine's functions; all values are SI.
 """
 
 import math
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field
 from typing import NamedTuple
 
 import numpy as np
 
-from . import checks, schema
+from . import schema
 from .accuracy import error_budget
 from .backlash import _effective_backlash, _flank_sign, flank_held, preload_drag_torque, \
     preload_limit
@@ -22,16 +22,16 @@ from .drive import Motor, drive_torques, screw_inertia as cylinder_inertia
 from .errors import InputError
 from .margins import governing_index, margin, passes
 from .formula import absolute, formula, maximum, minimum, pi, sin
-from .life import EQUIVALENT_LOAD_METHODS, _revolutions_in, equivalent_load, life_distance, \
-    life_hours, life_revolutions, mean_speed, reliability_factor, required_dynamic_rating
+from .life import (_revolutions_in, equivalent_load, life_distance, life_hours, life_revolutions,
+                   mean_speed, reliability_factor, required_dynamic_rating)
 from .motion import Axis, MoveProfile, phases
 from .resolution import linear_resolution, windup_lost_motion
 from .speed import SPEED_MARGIN, _allowable, _loaded_whirl, _screw_speed, \
     critical_speed_article, critical_speed_beam, dn_speed_limit, DN_LIMIT
 from .stiffness import series_stiffness, shaft_stiffness
 from .supports import DEFAULT_CONVENTION, convention_used, end_fixity_factor, end_supports
-from .threads import ACME_HALF_ANGLE, BALL_FRICTION, TRAPEZOIDAL_HALF_ANGLE, _back_from_forward, \
-    _thread_backward, ball_screw_efficiency, holding_torque, self_locking, thread_efficiency
+from .threads import (ACME_HALF_ANGLE, BALL_FRICTION, TRAPEZOIDAL_HALF_ANGLE, _back_from_forward,
+                      _thread_backward, ball_screw_efficiency, holding_torque, thread_efficiency)
 from .thrust import ALLOWABLE_ROOT_STRESS, ARTICLE_BUCKLING_CONSTANT, MIN_STATIC_SAFETY, \
     buckling_load_article, \
     buckling_load_euler, column_load, euler_constant, root_section_load, static_safety_factor
@@ -465,7 +465,8 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
 
     put("peak_force", peak, "force", "largest axial force of the cycle")
     put("rms_force", rms, "force", "RMS (continuous) axial force over the cycle")
-    put("peak_to_rms", _ratio(peak, rms) if rms > 0 else math.inf, "ratio", "peak / continuous thrust")
+    if rms > 0:                               # no ratio to a cycle without force
+        put("peak_to_rms", _ratio(peak, rms), "ratio", "peak / continuous thrust")
     put("max_screw_speed", w_max, "speed", "highest screw speed")
     put("cycle_time", table.cycle_time, "time", "round-trip time with dwells")
     eta = put("efficiency", screw.forward_efficiency, "ratio", "forward efficiency of the screw")
@@ -615,7 +616,8 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
         put("rms_torque", drive.rms_torque, "torque", "RMS motor torque over the cycle")
         put("max_motor_speed", drive.max_speed, "speed", "highest motor speed")
         put("peak_power", drive.peak_power, "power", "peak motor power")
-        put("inertia_ratio", drive.inertia_ratio, "ratio", "load / rotor inertia")
+        if motor.rotor_inertia > 0:           # no ratio to a rotor of no inertia
+            put("inertia_ratio", drive.inertia_ratio, "ratio", "load / rotor inertia")
         if motor.peak_torque is not None:
             cks.append(declared_check("peak_torque", drive.peak_torque,
                              motor.peak_torque, "torque", ""))
