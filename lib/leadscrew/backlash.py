@@ -154,9 +154,6 @@ def _preload_coefficient(efficiency, back_efficiency):
     return 1 / efficiency - back_efficiency
 
 
-#: the drag coefficient of those default efficiencies (HIWIN's range is 0.1-0.3)
-PRELOAD_TORQUE_COEFFICIENT = _preload_coefficient(*PRELOAD_EFFICIENCIES)
-
 
 @checks.guarded
 def preload_drag_torque(preload, lead, torque_coefficient=None, *,

@@ -462,11 +462,7 @@ class NumberControl:
                 del self._kept[units]
         unit = self.units.label(self.kind)
         if text:
-            self._syncing = True
-            try:
-                self.text.value = self._display(self._si)
-            finally:
-                self._syncing = False
+            self._show_text()
         self.unit_label.value = html.escape(unit)
         self.name_label.value = html.escape(f"{self.label}" + (f" [{unit}]" if unit else ""))
         sliders = {self._slider_units: slider, **{u: k[0] for u, k in self._kept.items()}}
@@ -474,6 +470,14 @@ class NumberControl:
             [self.text, self.unit_label]
         if list(self.widget.children) != children:
             self.widget.children = children
+
+    def _show_text(self):
+        """The value in the text box (a change made here is not the user's)."""
+        self._syncing = True
+        try:
+            self.text.value = self._display(self._si)
+        finally:
+            self._syncing = False
 
     def _drop(self, slider):
         slider.unobserve(self._from_slider, names="value")
@@ -507,11 +511,7 @@ class NumberControl:
         (and the box too, unless the user ``typed`` it there)."""
         old, self._si = self._si, float(si)
         if shown:
-            self._syncing = True
-            try:
-                self.text.value = self._display(self._si)
-            finally:
-                self._syncing = False
+            self._show_text()
         else:
             self._show(text=not typed)
         if self._si != old:
