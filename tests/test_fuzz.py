@@ -692,3 +692,37 @@ def test_the_top_rows_of_the_ranking_are_those_of_the_full_sort(n_screws, per, s
         if top:                            # (an empty frame's dtypes may differ)
             head = r.to_frame(unique=unique, top=top)
             assert head.equals(r.to_frame(unique=unique).head(top))
+
+
+@pytest.mark.parametrize("where, build", [
+    ("axes['X\\x01'] (the axis name)", lambda c, a: ({"X\x01": a.design}, {})),
+    ("meta['name']", lambda c, a: ({"X": a.design}, {"name": "line\x0bbreak"})),
+    ("meta['notes']", lambda c, a: ({"X": a.design}, {"name": "n", "notes": "bell\x07"})),
+    ("designation", lambda c, a: ({"X": a.design._replace(
+        screw=__import__("dataclasses").replace(a.screw, designation="S\x1b[31m"))}, {})),
+])
+def test_control_characters_given_through_the_python_api_are_refused(tmp_path, where, build):
+    """A text with a control character never reaches the worksheet (openpyxl would raise its
+    own IllegalCharacterError): the export refuses it naming the argument, and writes
+    nothing."""
+    from leadscrew.cases import load_case
+    from leadscrew.export import export_axes
+    case = load_case(ROOT / "data" / "cases" / "thk_transfer.toml")
+    axis = next(iter(case.axes.values()))
+    with pytest.raises(InputError, match="control characters") as err:
+        axes, meta = build(case, axis)
+        export_axes(tmp_path / "x.xlsx", axes, meta)
+    assert err.value.parameter == where
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_an_axis_case_is_taken_and_a_wrong_object_named(tmp_path):
+    """``export_axes`` takes a case's axis as it is (its design) and names a wrong object
+    instead of raising TypeError."""
+    from leadscrew.cases import load_case
+    from leadscrew.export import export_axes
+    axis = next(iter(load_case(ROOT / "data" / "cases" / "thk_transfer.toml").axes.values()))
+    export_axes(tmp_path / "a.xlsx", {"X": axis})
+    assert (tmp_path / "a.xlsx").stat().st_size > 0
+    with pytest.raises(InputError, match=r"axes\['Y'\]: got 'int', must be a Design"):
+        export_axes(tmp_path / "b.xlsx", {"Y": 7})

@@ -496,11 +496,6 @@ def _known_grade(source, path, screw, values, raw):
     return screw
 
 
-#: characters no text of a case may hold: the C0 controls but tab, newline and carriage return
-#: (a workbook cannot store them, a terminal acts on them)
-_CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f]")
-
-
 def _no_control_characters(source, raw, path=""):
     """Refuse a control character in any text of the document, naming its field."""
     items = raw.items() if isinstance(raw, dict) else enumerate(raw)
@@ -508,10 +503,10 @@ def _no_control_characters(source, raw, path=""):
         where = f"{path}.{key}" if path and isinstance(raw, dict) else \
             f"{path}[{key}]" if path else str(key)
         if isinstance(value, str):
-            m = _CONTROL.search(value)
-            if m:
-                raise CaseError(source, where, value, f"must be text without control "
-                                f"characters (found {m.group()!r} at position {m.start()})")
+            try:
+                schema.check_text(where, value)
+            except InputError as e:
+                raise CaseError(source, where, value, e.allowed) from None
         elif isinstance(value, (dict, list)):
             _no_control_characters(source, value, where)
 

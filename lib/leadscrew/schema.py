@@ -24,16 +24,40 @@ stay with the class that owns them.
 
 import math
 import numbers
+import re
 from dataclasses import dataclass
 
 from .errors import InputError, UnknownNameError
 
 __all__ = ["Field", "FIELDS", "GROUPS", "fields_of", "field_of", "validate", "choices",
-           "MAX_LENGTH"]
+           "MAX_LENGTH", "check_text"]
 
 #: the longest length any input may have [m]: no lead screw or ball screw is made longer
 #: (catalogue ball screws end near 10-15 m); a longer value is a typing error
 MAX_LENGTH = 30.0
+
+#: characters no text input may hold: the C0 controls but tab, newline and carriage return
+#: (a workbook cannot store them, a terminal acts on them)
+_CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f]")
+
+
+def check_text(where, value):
+    """``value`` if it is a text without control characters, else an
+    :class:`~leadscrew.errors.InputError` naming ``where`` and where the character is.
+
+    >>> check_text("notes", "bell\\x07")
+    Traceback (most recent call last):
+    ...
+    leadscrew.errors.InputError: notes: got 'bell\\x07', must be text without control characters (found '\\x07' at position 4)
+    """
+    if not isinstance(value, str):
+        raise InputError(where, value, "must be a text")
+    m = _CONTROL.search(value)
+    if m:
+        raise InputError(where, value, f"must be text without control characters (found "
+                         f"{m.group()!r} at position {m.start()})")
+    return value
+
 
 #: the shortest length a positive length input may have [m]: 1 µm
 MIN_LENGTH = 1e-6
@@ -126,7 +150,7 @@ class Field:
         if self.kind == "text":
             if not isinstance(value, str):
                 raise InputError(where, value, self.allowed())
-            return value
+            return check_text(where, value)
         unit = _SI_UNIT.get(self.kind, "")
         if isinstance(value, (bool, str)) or not isinstance(value, numbers.Real):
             raise InputError(where, value, self.allowed(), unit=unit)

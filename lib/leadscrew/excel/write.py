@@ -12,6 +12,7 @@ from openpyxl.styles import Font
 from ..cases import section_dict
 from ..errors import InputError
 from ..files import write_into_place
+from ..schema import check_text
 from ..sizing import Design, Requirements
 from ..units import unit_system
 from .book import Book, cell_ref, put_text, write_meta
@@ -52,16 +53,21 @@ def _valid_prefix(name):
 
 def build_workbook(axes, meta=None, candidates=None):
     """The openpyxl :class:`Workbook` of ``axes`` (see :func:`export_axes`), not saved."""
-    meta = dict(meta or {})
+    meta = _checked_meta(meta)
     if not isinstance(axes, dict) or not axes:
         raise InputError("axes", type(axes).__name__,
                          "must be a non-empty dict {name: (axis, profile, screw, installation, "
                          "motor, requirements)}")
-    unit_system(meta.get("units", "metric"))
     single = len(axes) == 1 and not meta.get("machine", False)
     book = Book()
     writers, used = [], set()
     for name, objs in axes.items():
+        check_text(f"axes[{name!r}] (the axis name)", name)
+        objs = getattr(objs, "design", objs)          # an AxisCase gives its Design
+        if not isinstance(objs, (tuple, list)):
+            raise InputError(f"axes[{name!r}]", type(objs).__name__,
+                             "must be a Design or (axis, profile, screw, installation, motor, "
+                             "requirements)")
         objs = tuple(objs)
         if len(objs) != 6:
             raise InputError(f"axes[{name!r}]", f"{len(objs)} items",
@@ -111,6 +117,19 @@ def build_workbook(axes, meta=None, candidates=None):
     print_setup(book, meta)
     book.writers = writers
     return book
+
+
+def _checked_meta(meta):
+    """``meta`` as a dict whose texts a worksheet can hold, else an InputError naming the key."""
+    if meta is None:
+        return {}
+    if not isinstance(meta, dict):
+        raise InputError("meta", type(meta).__name__, "must be a dict of the case's fields")
+    for key in ("name", "revision", "date", "notes", "text"):
+        if meta.get(key) is not None and not isinstance(meta[key], datetime.date):
+            check_text(f"meta[{key!r}]", meta[key])
+    unit_system(meta.get("units", "metric"))
+    return dict(meta)
 
 
 def export_axes(path, axes, meta=None, candidates=None, overwrite=False):
