@@ -111,7 +111,7 @@ def _jsonable(x):
 
 
 def _report_json(case, names, units, out):
-    from .cases import case_to_dict
+    from .case_writer import case_to_dict
     inputs = case_to_dict(case)
     doc = {"case": case.name, "revision": case.revision, "date": case.date,
            "units": units, "quantity": case.quantity, "axes": {}}
@@ -216,7 +216,8 @@ def _export(case, output, force, out, candidates=True):
 
 def _import(workbook, output, force, out):
     from pathlib import Path
-    from .cases import dump_case, dumps_case, loads_case
+    from .case_writer import dump_case, dumps_case
+    from .cases import loads_case
     from .export import read_case
     target = Path(output)
     if target.suffix.lower() != ".toml":

@@ -600,7 +600,8 @@ def _phase_table(report, us):
 
 def case_inputs(axis_case, us):
     """The case file's inputs of one axis, as the file writes them, in ``us``."""
-    from .cases import case_to_dict, Case
+    from .case_writer import case_to_dict
+    from .cases import Case
     one = Case(name="-", axes={"main": axis_case}, units=us.name)
     d = case_to_dict(one)
     lines = []

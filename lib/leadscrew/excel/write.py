@@ -9,7 +9,7 @@ import os
 
 from openpyxl.styles import Font
 
-from ..cases import section_dict
+from ..case_writer import section_dict
 from ..errors import InputError
 from ..files import write_into_place
 from ..schema import check_text

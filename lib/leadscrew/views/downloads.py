@@ -10,7 +10,8 @@ from pathlib import Path
 
 import ipywidgets as widgets
 
-from ..cases import AxisCase, Case, dumps_case
+from ..case_writer import dumps_case
+from ..cases import AxisCase, Case
 from ..data import data_dir
 from ..errors import InputError
 from ..export import export_axes
