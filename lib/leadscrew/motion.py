@@ -16,7 +16,8 @@ from .formula import absolute, cos, formula, maximum, minimum, peak_abs, sin, sq
     total
 from .units import g as GRAVITY
 
-__all__ = ["ORIENTATIONS", "PHASE_NAMES", "Axis", "MoveProfile", "Phase", "PhaseTable", "phases"]
+__all__ = ["ORIENTATIONS", "PHASE_NAMES", "Axis", "MoveProfile", "Phase", "PhaseTable", "phases",
+           "round_trip"]
 
 #: orientation -> inclination of the outbound direction above the horizontal [deg]
 ORIENTATIONS = {"horizontal": 0.0, "vertical-up": 90.0, "vertical-down": -90.0,
@@ -341,6 +342,33 @@ class PhaseTable:
         return self.to_frame().to_html(float_format=lambda x: f"{x:.4g}")
 
 
+def round_trip(ramp_time, run_time, dwell, peak_speed, acceleration):
+    """The eight phases of a round trip, each ``(name, direction, time, distance,
+    speed_start, speed_end, acceleration)``, from a move's kinematics.
+
+    The one statement of the duty cycle's phases: :func:`phases` calls it with numbers, the
+    workbook's Phases sheet with cell expressions (:class:`leadscrew.formula.Expr`), so each
+    cell's formula is the same kernel of the same inputs. Out is +1, back −1; a phase ramps at
+    ``acceleration`` to ``peak_speed``, runs, ramps down, and dwells.
+
+    >>> [(n, t, d) for n, _, t, d, *_ in round_trip(0.1, 0.8, 0.5, 1.0, 10.0)][:4]
+    [('out accelerate', 0.1, 0.05), ('out run', 0.8, 0.8), ('out decelerate', 0.1, 0.05), \
+('out dwell', 0.5, 0.0)]
+    """
+    d_ramp = ramp_distance(peak_speed, ramp_time)
+    d_run = run_distance(peak_speed, run_time)
+    rows = []
+    for sign, prefix in ((1, "out"), (-1, "back")):
+        v = signed(sign, peak_speed)
+        rows += [(f"{prefix} accelerate", sign, ramp_time, d_ramp, 0.0, v,
+                  signed(sign, acceleration)),
+                 (f"{prefix} run", sign, run_time, d_run, v, v, 0.0),
+                 (f"{prefix} decelerate", sign, ramp_time, d_ramp, v, 0.0,
+                  signed(-sign, acceleration)),
+                 (f"{prefix} dwell", 0, dwell, 0.0, 0.0, 0.0, 0.0)]
+    return rows
+
+
 def phases(axis, profile, lead=None):
     """The eight phases of a round trip of ``profile`` on ``axis``.
 
@@ -375,18 +403,8 @@ def phases(axis, profile, lead=None):
         raise InputError("axis", type(axis).__name__, "must be an Axis")
     if not isinstance(profile, MoveProfile):
         raise InputError("profile", type(profile).__name__, "must be a MoveProfile")
-    a, v, ta, tr = profile.accel, profile.peak_speed, profile.ramp, profile.run_time
-    d_ramp = ramp_distance(v, ta)
-    out = []
-    for sign, prefix in ((1, "out"), (-1, "back")):
-        sv, sa = signed(sign, v), signed(sign, a)
-        spec = [("accelerate", ta, d_ramp, 0.0, sv, sa),
-                ("run", tr, run_distance(v, tr), sv, sv, 0.0),
-                ("decelerate", ta, d_ramp, sv, 0.0, signed(-sign, a))]
-        for name, t, d, v0, v1, acc in spec:
-            full = f"{prefix} {name}"
-            out.append(Phase(full, sign, t, d, v0, v1, acc, axis.force(full, acc, sign)))
-        full = f"{prefix} dwell"
-        out.append(Phase(full, 0, profile.dwell_time, 0.0, 0.0, 0.0, 0.0,
-                         axis.force(full, 0.0, 0)))
+    out = [Phase(name, direction, t, d, v0, v1, acc, axis.force(name, acc, direction))
+           for name, direction, t, d, v0, v1, acc in round_trip(
+               profile.ramp, profile.run_time, profile.dwell_time, profile.peak_speed,
+               profile.accel)]
     return PhaseTable(tuple(out), lead)
