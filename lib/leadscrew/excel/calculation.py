@@ -17,9 +17,8 @@ from ..cells import Cells
 from ..errors import InputError
 from ..formula import Expr, excel_number, where
 from ..model import declare
-from ..motion import (PHASE_NAMES, cycles_dwell, move_time, peak_speed, phase_force,
-                      phase_max_speed, ramp_acceleration, ramp_distance, ramp_time,
-                      run_distance, run_time, signed)
+from ..motion import (cycles_dwell, move_time, peak_speed, phase_force, phase_max_speed,
+                      ramp_acceleration, ramp_time, round_trip, run_time)
 from ..sizing import size_axis
 from ..units import UNIT_SYSTEMS, deg, unit_system
 from .book import (EXTRA_KINDS, HEAD, HEAD_FONT, THIN, UNKNOWN, cell_ref, put_formula,
@@ -295,29 +294,14 @@ class AxisSheets:
             L[key] = (col, Expr(cell_ref(ws.title, col, r0 + 1, col, r0 + 8)))
             if j >= 1:
                 self.book.name(n(f"phase_{key}"), cell_ref(ws.title, col, r0 + 1, col, r0 + 8))
-        Vp, ta, tr = E("move_peak_speed"), E("move_ramp_time"), E("move_run_time")
-        a = E("move_acceleration")
-        for k, (r, pname) in enumerate(zip(rows, PHASE_NAMES)):
-            sign = 1 if k < 4 else -1
-            step = pname.split()[1]
-            direction = 0 if step == "dwell" else sign
+        trip = round_trip(E("move_ramp_time"), E("move_run_time"), E("move_dwell"),
+                          E("move_peak_speed"), E("move_acceleration"))
+        for r, (pname, direction, *kinematics) in zip(rows, trip):
             c = lambda key: Expr(f"{L[key][0]}{r}")   # noqa: E731
             put_text(ws.cell(r, 1), pname)
             ws.cell(r, 2, direction)
-            time = {"accelerate": ta, "run": tr, "decelerate": ta,
-                    "dwell": E("move_dwell")}[step]
-            ws.cell(r, 3, "=" + time.text)
-            if step == "run":
-                ws.cell(r, 4, run_distance.excel(peak_speed=Vp, run_time=tr))
-            elif step == "dwell":
-                ws.cell(r, 4, 0)
-            else:
-                ws.cell(r, 4, ramp_distance.excel(peak_speed=Vp, ramp_time=ta))
-            v0, v1, acc = {"accelerate": (0, 1, 1), "run": (1, 1, 0), "decelerate": (1, 0, -1),
-                           "dwell": (0, 0, 0)}[step]
-            ws.cell(r, 5, signed.excel(sign=excel_number(sign * v0), value=Vp))
-            ws.cell(r, 6, signed.excel(sign=excel_number(sign * v1), value=Vp))
-            ws.cell(r, 7, signed.excel(sign=excel_number(sign * acc), value=a))
+            for col, e in enumerate(kinematics, 3):  # time, distance, speeds, acceleration
+                ws.cell(r, col, "=" + e.text if isinstance(e, Expr) else e)
             ws.cell(r, 8, "=" + I(f"axis.external {pname}").text)
             ws.cell(r, 9, phase_force.excel(
                 mass=I("axis.mass"), acceleration=c("acc"), angle=E("axis_angle"),
