@@ -726,3 +726,19 @@ def test_an_axis_case_is_taken_and_a_wrong_object_named(tmp_path):
     assert (tmp_path / "a.xlsx").stat().st_size > 0
     with pytest.raises(InputError, match=r"axes\['Y'\]: got 'int', must be a Design"):
         export_axes(tmp_path / "b.xlsx", {"Y": 7})
+
+
+def test_a_workbook_that_unpacks_to_gigabytes_is_refused_unread(tmp_path):
+    """A small file whose parts unpack to far more than any sizing workbook (a zip bomb) is
+    refused before openpyxl parses it, naming the path and the sizes."""
+    import zipfile
+    from leadscrew.cases import load_case
+    from leadscrew.export import MAX_WORKBOOK_BYTES, export_case, read_case
+    from leadscrew.excel.readback import MAX_UNPACKED_BYTES
+    book = tmp_path / "bomb.xlsx"
+    export_case(load_case(ROOT / "data" / "cases" / "thk_transfer.toml"), book)
+    with zipfile.ZipFile(book, "a", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("xl/padding.xml", b" " * (MAX_UNPACKED_BYTES + 1))
+    assert book.stat().st_size < MAX_WORKBOOK_BYTES
+    with pytest.raises(InputError, match=r"path: .*bomb\.xlsx.*unpacks to [\d,]+ bytes"):
+        read_case(book)

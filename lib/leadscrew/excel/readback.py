@@ -8,6 +8,7 @@ import json
 import math
 import os
 import re
+import zipfile
 
 from openpyxl import load_workbook
 
@@ -37,6 +38,10 @@ def read_inputs(path):
 #: the largest workbook read back [bytes]: an exported one is about 50-150 kB per axis
 MAX_WORKBOOK_BYTES = 5_000_000
 
+#: the most its parts may hold unpacked [bytes]: an exported workbook unpacks to about 0.5 MB
+#: per axis, and a small file that unpacks to gigabytes (a "zip bomb") is refused unread
+MAX_UNPACKED_BYTES = 60_000_000
+
 
 def _open(path):
     if not os.path.isfile(path):
@@ -45,6 +50,15 @@ def _open(path):
     if size > MAX_WORKBOOK_BYTES:
         raise InputError("path", str(path), f"is {size:,} bytes; a sizing workbook is at "
                          f"most {MAX_WORKBOOK_BYTES:,} bytes")
+    try:
+        with zipfile.ZipFile(path) as z:
+            unpacked = sum(info.file_size for info in z.infolist())
+    except (zipfile.BadZipFile, OSError, ValueError) as e:
+        raise InputError("path", str(path), f"must be an .xlsx workbook ({type(e).__name__})") \
+            from None
+    if unpacked > MAX_UNPACKED_BYTES:
+        raise InputError("path", str(path), f"unpacks to {unpacked:,} bytes; a sizing workbook "
+                         f"unpacks to at most {MAX_UNPACKED_BYTES:,} bytes")
     try:
         wb = load_workbook(path, read_only=False, data_only=False)
     except Exception as e:      # not a zip, not an xlsx: openpyxl's own exceptions vary
