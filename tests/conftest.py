@@ -39,3 +39,20 @@ def needs_program(name):
 @pytest.fixture
 def tmp_out(tmp_path):
     return tmp_path
+
+
+#: test files that drive the product around the engine (widgets, browser, server, workbook
+#: files, command line, fuzzing through them); every other test, and the library's doctests,
+#: test the engine itself and carry the ``engine`` mark: ``pytest -m engine`` runs them alone
+#: in about 20 s
+_AROUND_THE_ENGINE = {"test_views.py", "test_browser.py", "test_serving.py", "test_export.py",
+                      "test_cli.py", "test_fuzz.py", "test_review.py"}
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        path = item.path
+        if path.suffix == ".ipynb" or path.name in _AROUND_THE_ENGINE \
+                or "views" in path.parts or "excel" in path.parts:
+            continue
+        item.add_marker(pytest.mark.engine)
