@@ -25,10 +25,13 @@ import operator
 import numpy as np
 
 __all__ = ["Expr", "formula", "pi", "sqrt", "minimum", "maximum", "where", "both", "absolute", "sin",
-           "cos", "either", "lookup", "blank", "given", "range_abs", "total", "sumproduct", "peak_abs", "largest", "round_to", "excel_number"]
+           "cos", "either", "lookup", "blank", "given", "range_abs", "total", "sumproduct",
+           "peak_abs", "largest", "smallest", "round_to", "excel_number", "excel_text", "join",
+           "iferror", "trim", "lower", "is_number", "index", "vlookup", "count_if", "left",
+           "mid", "find", "length", "decimal_text", "number_of", "not_available", "choose"]
 
-# precedence of Excel operators, low to high
-_CMP, _ADD, _MUL, _NEG, _POW, _ATOM = 1, 2, 3, 4, 5, 6
+# precedence of Excel operators, low to high (& joins texts below + and -)
+_CMP, _CAT, _ADD, _MUL, _NEG, _POW, _ATOM = 1, 2, 3, 4, 5, 6, 7
 
 pi = math.pi
 
@@ -86,13 +89,17 @@ class Expr:
     @staticmethod
     def wrap(x):
         """``x`` as an expression: a number, TRUE/FALSE, or a text literal for a str (a cell
-        or a defined name is an ``Expr`` already)."""
+        or a defined name is an ``Expr`` already). Anything else is refused (TypeError): a
+        formula has no None (a blank is :func:`blank`), no list and no object."""
         if isinstance(x, Expr):
             return x
         if isinstance(x, (bool, np.bool_)):
             return Expr("TRUE" if x else "FALSE", value=float(x))
         if isinstance(x, str):
             return Expr('"' + x.replace('"', '""') + '"', value=x)
+        if not isinstance(x, (int, float, np.integer, np.floating)):
+            raise TypeError(f"a formula cannot hold {x!r} ({type(x).__name__}): numbers, "
+                            "texts and TRUE/FALSE only (a blank cell: blank() or given())")
         text = excel_number(x)
         return Expr(text, _ADD if text.startswith("-") else _ATOM, value=float(x))
 
@@ -104,10 +111,20 @@ class Expr:
         right = b.text if (b.prec > prec or (b.prec == prec and not strict)) else f"({b.text})"
         value = None
         if a.value is not None and b.value is not None:
-            value = _OPS[op](a.value, b.value)
             if prec == _CMP:                   # TRUE/FALSE count as 1/0 in arithmetic
-                value = _plain(np.asarray(value, float))
+                value = _plain(np.asarray(_compare(op, a.value, b.value), float))
+            else:
+                value = _OPS[op](_number(a.value, op), _number(b.value, op))
         return Expr(f"{left}{op}{right}", prec, value)
+
+    def _equality(self, op, other):
+        """``=`` or ``<>`` in Excel. A comparison with TRUE/FALSE is refused: Excel holds
+        TRUE apart from 1 (``1=TRUE`` is FALSE) while a value here is 1.0 for both."""
+        if isinstance(other, (bool, np.bool_)) or (isinstance(other, Expr)
+                                                   and other.text in ("TRUE", "FALSE")):
+            raise TypeError(f"{self.text}{op}{other!r}: Excel does not equate TRUE with 1; "
+                            "use the condition itself (or where(cond, 1, 0))")
+        return self._bin(op, other, _CMP)
 
     def __add__(self, o): return self._bin("+", o, _ADD)
     def __radd__(self, o): return self._bin("+", o, _ADD, swap=True)
@@ -123,9 +140,10 @@ class Expr:
     def __le__(self, o): return self._bin("<=", o, _CMP)
     def __gt__(self, o): return self._bin(">", o, _CMP)
     def __ge__(self, o): return self._bin(">=", o, _CMP)
-    # == and != write Excel's = and <> (a kernel's comparison, not Python identity)
-    def __eq__(self, o): return self._bin("=", o, _CMP)
-    def __ne__(self, o): return self._bin("<>", o, _CMP)
+    # == and != write Excel's = and <> (a kernel's comparison, not Python identity); texts
+    # compare without regard to case, as in Excel
+    def __eq__(self, o): return self._equality("=", o)
+    def __ne__(self, o): return self._equality("<>", o)
     __hash__ = None
 
     def __neg__(self):
@@ -143,6 +161,30 @@ class Expr:
 _OPS = {"+": operator.add, "-": operator.sub, "*": operator.mul, "/": operator.truediv,
         "^": operator.pow, "<": operator.lt, "<=": operator.le, ">": operator.gt,
         ">=": operator.ge, "=": operator.eq, "<>": operator.ne}
+
+
+def _is_text(v):
+    """Whether a value is a text (or an array of texts)."""
+    return isinstance(v, str) or (isinstance(v, np.ndarray) and v.dtype.kind in "US")
+
+
+def _compare(op, a, b):
+    """Excel's comparison of two values: texts without regard to case, and a number below
+    any text (``1<"a"`` is TRUE), where Python would refuse or compare case."""
+    if _is_text(a) and _is_text(b):
+        a, b = np.char.lower(np.asarray(a, str)), np.char.lower(np.asarray(b, str))
+    elif _is_text(a) or _is_text(b):
+        a = np.full(np.shape(a), float(_is_text(a)))
+        b = np.full(np.shape(b), float(_is_text(b)))
+    return _OPS[op](a, b)
+
+
+def _number(v, op):
+    """A value in arithmetic: a text is refused (Excel gives #VALUE! for ``"a"+1``, Python
+    would join two texts)."""
+    if _is_text(v):
+        raise TypeError(f"a text ({v!r}) in arithmetic ({op}): join texts with join()")
+    return v
 
 
 def _plain(x):
@@ -242,6 +284,11 @@ def largest(x):
     return _call("MAX", x, fn=np.max) if _is_expr(x) else _along_last(np.max, x)
 
 
+def smallest(x):
+    """Smallest element of an array: ``MIN()`` of a range in Excel."""
+    return _call("MIN", x, fn=np.min) if _is_expr(x) else _along_last(np.min, x)
+
+
 def minimum(a, b):
     """Element-wise smaller of two values: ``MIN()`` in Excel."""
     return _call("MIN", a, b, fn=np.minimum) if _is_expr(a, b) else np.minimum(a, b)
@@ -284,19 +331,23 @@ def lookup(table, key, keys, column=None, columns=None, value=None):
 
 def blank(x):
     """Whether an optional input is left blank: ``x=""`` in Excel (its value: whether the
-    library has no value, ``x.value is None``).
+    library has no value or an empty text, ``x.value in (None, "")``).
 
     >>> blank(Expr("screw_friction")).text
     'screw_friction=""'
     """
     x = Expr.wrap(x)
-    return Expr(f'{x.text}=""', _CMP, float(x.value is None))
+    return Expr(f'{x.text}=""', _CMP, float(_is_blank(x.value)))
 
 
 def given(x):
     """Whether an optional input is filled in: ``x<>""`` in Excel."""
     x = Expr.wrap(x)
-    return Expr(f'{x.text}<>""', _CMP, float(x.value is not None))
+    return Expr(f'{x.text}<>""', _CMP, float(not _is_blank(x.value)))
+
+
+def _is_blank(v):
+    return v is None or (isinstance(v, str) and v == "")
 
 
 def either(a, b):
@@ -306,9 +357,21 @@ def either(a, b):
 
 
 def where(cond, a, b):
-    """``a`` where ``cond`` holds, else ``b``: ``IF()`` in Excel."""
-    return _call("IF", cond, a, b, fn=_if) if _is_expr(cond, a, b) \
-        else np.where(cond, a, b)
+    """``a`` where ``cond`` holds, else ``b``: ``IF()`` in Excel. Its value is the value of
+    the branch the condition's value takes (the other branch may have none); an error in the
+    condition is an error."""
+    if not _is_expr(cond, a, b):
+        return np.where(cond, a, b)
+    e = _call("IF", cond, a, b)
+    cond, a, b = (Expr.wrap(x) for x in (cond, a, b))
+    if cond.value is None:
+        return e
+    if np.ndim(cond.value):
+        if a.value is not None and b.value is not None:
+            e.value = _plain(np.where(cond.value, a.value, b.value))
+    else:
+        e.value = math.nan if _is_error(cond.value) else (a if cond.value else b).value
+    return e
 
 
 def round_to(x, digits):
@@ -321,6 +384,189 @@ def round_to(x, digits):
     'ROUND(m,9)'
     """
     return _call("ROUND", x, digits, fn=np.round) if _is_expr(x) else np.round(x, digits)
+
+
+# -- texts, errors and lookups: each writes one Excel function and computes its value.
+# An Excel error (#N/A, #VALUE!, #DIV/0!) has the value NaN here; a text function of an
+# error is an error, as in Excel.
+
+def _is_error(v):
+    """Whether a value stands for an Excel error: a NaN or an infinity."""
+    return isinstance(v, (float, np.floating)) and not math.isfinite(v)
+
+
+def excel_text(v):
+    """A value as Excel writes it into a text (``""&x``): a text as it is, a number in up to
+    15 significant digits without a trailing ``.0`` (``3``, ``0.3``, ``1E+20``).
+
+    >>> excel_text(3.0), excel_text(0.1 + 0.2), excel_text("ball")
+    ('3', '0.3', 'ball')
+    """
+    if isinstance(v, str):
+        return v
+    return f"{float(v) + 0.0:.15g}".upper()
+
+
+def _call_or_error(name, fn, *args):
+    """``NAME(args)``; its value ``fn(*values)`` when every argument has one, an error (NaN)
+    when one of them is an error, as Excel's text and lookup functions give."""
+    e = _call(name, *args)
+    values = [Expr.wrap(a).value for a in args]
+    if all(v is not None for v in values):
+        e.value = math.nan if any(map(_is_error, values)) else fn(*values)
+    return e
+
+
+def join(*parts):
+    """Texts and numbers joined into one text: ``a&b&c`` in Excel (a number as Excel writes
+    it, :func:`excel_text`). TRUE/FALSE are refused (TypeError): Excel writes them as words,
+    while their value here is 1.0 or 0.0; join ``where(cond, "yes", "no")`` instead.
+
+    >>> e = join(Expr("kind", value="ball"), " screw, ", Expr("n", value=2.0))
+    >>> e.text, e.value
+    ('kind&" screw, "&n', 'ball screw, 2')
+    """
+    parts = [Expr.wrap(p) for p in parts]
+    for p in parts:
+        if p.prec == _CMP or p.text in ("TRUE", "FALSE"):
+            raise TypeError(f"join() of a TRUE/FALSE ({p.text}): Excel writes it as a word; "
+                            "join where(cond, text, other text)")
+    text = "&".join(p.text if p.prec >= _CAT else f"({p.text})" for p in parts)
+    values = [p.value for p in parts]
+    value = None
+    if all(v is not None for v in values):
+        value = math.nan if any(map(_is_error, values)) else "".join(map(excel_text, values))
+    return Expr(text, _CAT, value)
+
+
+def iferror(x, fallback):
+    """``x``, or ``fallback`` where ``x`` is an error: ``IFERROR()`` in Excel. Its value is
+    the fallback's where the value of ``x`` is an error (NaN), else that of ``x``.
+
+    >>> iferror(Expr("r", value=math.nan), "none").value
+    'none'
+    """
+    e = _call("IFERROR", x, fallback)
+    x, fallback = Expr.wrap(x), Expr.wrap(fallback)
+    e.value = fallback.value if _is_error(x.value) else x.value
+    return e
+
+
+def trim(x):
+    """A text without leading, trailing and repeated spaces: ``TRIM()`` in Excel (a number
+    becomes its text)."""
+    return _call_or_error("TRIM", lambda v: " ".join(w for w in excel_text(v).split(" ") if w), x)
+
+
+def lower(x):
+    """A text in lower case: ``LOWER()`` in Excel."""
+    return _call_or_error("LOWER", lambda v: excel_text(v).lower(), x)
+
+
+def length(x):
+    """The number of characters of a text: ``LEN()`` in Excel."""
+    return _call_or_error("LEN", lambda v: float(len(excel_text(v))), x)
+
+
+def left(x, n):
+    """The first ``n`` characters of a text: ``LEFT()`` in Excel."""
+    return _call_or_error("LEFT", lambda v, k: excel_text(v)[:max(0, int(k))], x, n)
+
+
+def mid(x, start, n):
+    """``n`` characters of a text from the ``start``-th (1 the first): ``MID()`` in Excel."""
+    return _call_or_error("MID", lambda v, a, k: excel_text(v)[int(a) - 1:int(a) - 1 + int(k)],
+                      x, start, n)
+
+
+def find(needle, x):
+    """Where ``needle`` first occurs in the text ``x`` (1 the first character; case counts):
+    ``FIND()`` in Excel, an error (#VALUE!) where it does not occur."""
+    def position(n, v):
+        k = excel_text(v).find(excel_text(n))
+        return math.nan if k < 0 else float(k + 1)
+    return _call_or_error("FIND", position, needle, x)
+
+
+def decimal_text(x, decimals):
+    """A number as a text with ``decimals`` decimals: ``TEXT(x,"0.0")`` in Excel (rounded as
+    Python formats the double, which differs from Excel only on an exact half)."""
+    code = "0." + "0" * decimals if decimals else "0"
+    return _call_or_error("TEXT", lambda v, _: f"{float(v):.{decimals}f}", x, code)
+
+
+def number_of(x):
+    """The number a text spells: ``VALUE()`` in Excel (an error, #VALUE!, for other text)."""
+    def parse(v):
+        try:
+            return float(v)
+        except ValueError:
+            return math.nan
+    return _call_or_error("VALUE", parse, x)
+
+
+def is_number(x):
+    """Whether a cell holds a number: ``ISNUMBER()`` in Excel (a text, an error and a blank,
+    value None, are none)."""
+    x = Expr.wrap(x)
+    v = x.value
+    number = v is not None and not _is_text(v) and not _is_error(v)
+    return Expr(f"ISNUMBER({x.text})", value=float(number))
+
+
+def not_available():
+    """The error #N/A: ``NA()`` in Excel (its value NaN)."""
+    return Expr("NA()", value=math.nan)
+
+
+def _entry(values, k):
+    """Entry ``k`` (1 the first) of a list of values; an error (NaN) outside it."""
+    k = int(k)
+    return values[k - 1] if 1 <= k <= len(values) else math.nan
+
+
+def index(table, row):
+    """Entry ``row`` (1 the first) of a one-column range: ``INDEX(table,row)`` in Excel. Its
+    value is that entry of the table's value (a list); an error (NaN) outside the table.
+
+    >>> index(Expr("tab", value=["a", "b"]), Expr("r", value=2.0)).value
+    'b'
+    """
+    return _call_or_error("INDEX", lambda t, r: _plain(_entry(list(t), r)), table, row)
+
+
+def _same_text(a, b):
+    """Excel's equality of two cell values (texts without regard to case)."""
+    return bool(_compare("=", a, b))
+
+
+def vlookup(key, table, column):
+    """Column ``column`` of the first row of ``table`` whose first column equals ``key``
+    (exactly; texts without regard to case): ``VLOOKUP(key,table,column,FALSE)`` in Excel,
+    #N/A (NaN) where no row matches. The table's value is a list of rows."""
+    def find_row(k, rows, col, _exact):
+        return next((r[int(col) - 1] for r in rows if _same_text(r[0], k)), math.nan)
+    return _call_or_error("VLOOKUP", find_row, key, table, column, False)
+
+
+def count_if(cells, criterion):
+    """How many cells of a range equal ``criterion`` (texts without regard to case):
+    ``COUNTIF(cells,criterion)`` in Excel. A criterion with an operator (``">0"``) is refused,
+    its value would not be an equality."""
+    if isinstance(criterion, str) and criterion[:1] in "<>=":
+        raise ValueError(f"count_if() counts equal cells, not {criterion!r}")
+    return _call_or_error("COUNTIF", lambda c, k: float(sum(_same_text(v, k) for v in c)),
+                      cells, criterion)
+
+
+def choose(k, *options):
+    """Option ``k`` (1 the first) of ``options``: ``CHOOSE(k,options...)`` in Excel; an error
+    (NaN) outside them."""
+    e = _call("CHOOSE", k, *options)
+    k = Expr.wrap(k)
+    if k.value is not None:
+        e.value = _entry([Expr.wrap(o).value for o in options], round(k.value))
+    return e
 
 
 def formula(kernel):
