@@ -17,9 +17,11 @@ from contextlib import contextmanager
 
 import numpy as np
 
-from .accuracy import class_deviation, class_hits, class_rows, class_variation
+from .accuracy import (STANDARD_ALIASES, accuracy_table, class_deviation, class_hits, class_rows,
+                       class_variation)
 from .drive import screw_inertia_kernel
-from .formula import Expr, blank, given as filled, lookup, where
+from .formula import (Expr, blank, choose, given as filled, iferror, is_number, join, lookup,
+                      lower, not_available, trim, vlookup, where)
 from .model import DERIVED
 from .supports import end_fixity_factor
 from .threads import (ACME_HALF_ANGLE, BALL_FRICTION, TRAPEZOIDAL_HALF_ANGLE, back_from_forward,
@@ -28,7 +30,7 @@ from .sizing import thread_mean_diameter
 from .errors import InputError
 from .life import reliability_factor
 
-__all__ = ["Cells", "PHASE_COLUMNS"]
+__all__ = ["Cells", "PHASE_COLUMNS", "accuracy_columns", "standard_used", "accuracy_rows"]
 
 #: the phase table's computed columns (column number on the Phases sheet) by key
 PHASE_COLUMNS = {"w": 11, "wm": 12, "T": 13, "P": 14, "Fb": 15, "E": 16}
@@ -43,6 +45,36 @@ def _same(a, b):
         return a == b
     a, b = float(a), float(b)
     return abs(a - b) <= 1e-9 * max(abs(a), abs(b)) or (np.isnan(a) and np.isnan(b))
+
+
+#: the lead-accuracy table's columns on the Tables sheet: defined name -> accuracy_table() key
+_ACCURACY_COLUMNS = {"grade": "tab_accuracy_grade", "standard": "tab_accuracy_standard",
+                     "transport": "tab_accuracy_transport", "travel_min": "tab_accuracy_min",
+                     "travel_max": "tab_accuracy_max", "ep": "tab_accuracy_ep",
+                     "vu": "tab_accuracy_vu", "v300": "tab_accuracy_v300"}
+
+
+def accuracy_columns():
+    """The lead-accuracy table's columns (:func:`leadscrew.accuracy.accuracy_table`) as the
+    expressions of their Tables ranges, each with its values, by the table's keys."""
+    tab = accuracy_table()
+    return {key: Expr(name, value=tab[key]) for key, name in _ACCURACY_COLUMNS.items()}
+
+
+def standard_used(standard):
+    """The standard of a class as the table names it (:func:`leadscrew.accuracy.standard_name`):
+    another spelling looked up in the alias table, any other text as it is, '' when blank."""
+    aliases = Expr("tab_accuracy_aliases", value=list(STANDARD_ALIASES.items()))
+    return where(trim(standard) == "", "",
+                 iferror(vlookup(lower(trim(standard)), aliases, 2), standard))
+
+
+def accuracy_rows(grade, used):
+    """The :func:`leadscrew.accuracy.class_rows` mask of the class ``grade`` of the standard
+    ``used`` (:func:`standard_used`; '': any) over the table's rows."""
+    col = accuracy_columns()
+    return class_rows.expr(grade_match=col["grade"] == trim(join("", grade)),
+                           standard_given=used != "", standard_match=col["standard"] == used)
 
 
 class Cells:
@@ -69,6 +101,7 @@ class Cells:
         self.checks = {}            # key -> (value Expr, limit Expr or None)
         self.sheets = []            # the calculation sheets written, in order
         self.differences = []       # (key, cell value, report value) that disagree
+        self.values = {}            # key -> the value of the formula written for it
         self._ws = None
         self._pending = None        # (title, subtitle) of a sheet not yet written to
         self._section = None
@@ -107,6 +140,8 @@ class Cells:
             if expr.value is not None and not _same(expr.value, rep.value):
                 self.differences.append((key, expr.value, rep.value))
         name = self.axis.q(self._sheet(), key, expr, kind, text)
+        if expr.value is not None:
+            self.values[key] = expr.value
         return Expr(name, value=expr.value)
 
     quantity = _write
@@ -133,7 +168,8 @@ class Cells:
         return self.groups[group] is not None
 
     def flag(self, name):
-        return Expr(f'{self.axis.i(name)}="yes"', 1, float(bool(self.static(name))))
+        e = Expr(self.axis.i(name), value="yes" if self.static(name) else "no") == "yes"
+        return e
 
     def value(self, name):
         group, field = name.split(".")
@@ -260,31 +296,30 @@ class Cells:
         return Expr.wrap(DERIVED["preload_limit"](self.axis.screw, None))
 
     def _derive_lead_deviation(self):
-        s, a = self.axis.screw, self.axis
+        s = self.axis.screw
         if s.accuracy_grade is None:
             return None
-        ep = DERIVED["lead_deviation"](s, a.profile.stroke)
         I = self._input
-        std, grade = a.i("screw.accuracy_standard"), a.i("screw.accuracy_grade")
         used = self._write("accuracy_standard_used", "text", "standard of the class, other "
-                           "spellings resolved (blank: by grade alone)", Expr(
-                               f'IF(TRIM({std})="","",IFERROR(VLOOKUP(LOWER(TRIM({std})),'
-                               f'tab_accuracy_aliases,2,FALSE),{std}))',
-                               value=s.accuracy_standard or ""))
-        rows = class_rows(Expr(f'(tab_accuracy_grade=TRIM(""&{grade}))'),
-                          Expr(f'({used.text}<>"")'), Expr(f"(tab_accuracy_standard={used.text})"))
-        table = dict(transport=Expr("tab_accuracy_transport"),
-                     travel_min=Expr("tab_accuracy_min"), travel_max=Expr("tab_accuracy_max"))
+                           "spellings resolved (blank: by grade alone)",
+                           standard_used(self._text_input("screw.accuracy_standard")))
+        rows = accuracy_rows(self._text_input("screw.accuracy_grade"), used)
+        col = accuracy_columns()
+        table = {k: col[k] for k in ("transport", "travel_min", "travel_max")}
         hits = self._write("accuracy_class_rows", "count", "rows of the lead-accuracy table "
                            "that apply (1: class and band found)",
-                           Expr(class_hits(I("profile.stroke"), rows, **table).text, value=1.0))
-        deviation = where(Expr(f"{hits.text}=1", 1), class_deviation(
-            I("profile.stroke"), rows, v300=Expr("tab_accuracy_v300"),
-            ep=Expr("tab_accuracy_ep"), **table), Expr("NA()"))
+                           class_hits.expr(travel=I("profile.stroke"), rows=rows, **table))
+        deviation = where(hits == 1, class_deviation.expr(
+            travel=I("profile.stroke"), rows=rows, v300=col["v300"], ep=col["ep"], **table),
+            not_available())
         self._class = (rows, table, hits)
         return self._write("class_lead_deviation", "small_length", "permissible lead "
-                           "deviation ep of the class over the stroke (Tables)",
-                           Expr(deviation.text, value=ep))
+                           "deviation ep of the class over the stroke (Tables)", deviation)
+
+    def _text_input(self, name):
+        """A text input with the text its cell holds ('' when blank)."""
+        v = self.static(name)
+        return Expr(self.axis.i(name), value="" if v is None else str(v))
 
     def _derive_travel_variation(self):
         s = self.axis.screw
@@ -292,13 +327,11 @@ class Cells:
             return None
         self.value("screw.lead_deviation")         # the class's rows, written once
         rows, table, hits = self._class
-        vu = where(Expr(f"{hits.text}=1", 1), class_variation(
-            self._input("profile.stroke"), rows, vu=Expr("tab_accuracy_vu"), **table),
-            Expr("NA()"))
+        vu = where(hits == 1, class_variation.expr(
+            travel=self._input("profile.stroke"), rows=rows, vu=accuracy_columns()["vu"],
+            **table), not_available())
         return self._write("class_travel_variation", "small_length", "travel variation vu of "
-                           "the class over the stroke (Tables; 0 for a transport class)",
-                           Expr(vu.text, value=DERIVED["travel_variation"](
-                               s, self.axis.profile.stroke)))
+                           "the class over the stroke (Tables; 0 for a transport class)", vu)
 
     # -- lookups
     def fixity(self, supports, kind, missing=False):
@@ -322,10 +355,7 @@ class Cells:
     # -- conditions and values
     @staticmethod
     def known(x):
-        if x is None:
-            return False
-        return Expr(f"ISNUMBER({x.text})", value=float(x.value is not None and
-                                                         not isinstance(x.value, str)))
+        return False if x is None else is_number(x)
 
     @staticmethod
     def _on(cond):
@@ -345,9 +375,7 @@ class Cells:
 
     @staticmethod
     def pick(options, index):
-        e = Expr(f"CHOOSE({(index + 1).text},{','.join(Expr.wrap(o).text for o in options)})")
-        e.value = options[int(round(index.value))] if index.value is not None else None
-        return e
+        return choose(index + 1, *options)
 
     @staticmethod
     def per_phase(x):
@@ -393,7 +421,7 @@ class Cells:
         values = []
         for k, r in enumerate(self.axis.phase_rows):
             e = Expr.wrap(fn(self._row(k, r)))
-            ws.cell(r, col, "=" + e.text).number_format = "0.0000"
+            ws.cell(r, col, e.formula).number_format = "0.0000"
             values.append(np.nan if e.value is None else float(e.value))
         self._values[key] = np.array(values)
         rng = self.axis.phase_cols[key][1]

@@ -28,7 +28,7 @@ __all__ = ["Expr", "formula", "pi", "sqrt", "minimum", "maximum", "where", "both
            "cos", "either", "lookup", "blank", "given", "range_abs", "total", "sumproduct",
            "peak_abs", "largest", "smallest", "round_to", "excel_number", "excel_text", "join",
            "iferror", "trim", "lower", "is_number", "index", "vlookup", "count_if", "left",
-           "mid", "find", "length", "decimal_text", "number_of", "not_available", "choose"]
+           "mid", "find", "length", "substitute", "decimal_text", "number_of", "not_available", "choose"]
 
 # precedence of Excel operators, low to high (& joins texts below + and -)
 _CMP, _CAT, _ADD, _MUL, _NEG, _POW, _ATOM = 1, 2, 3, 4, 5, 6, 7
@@ -85,6 +85,11 @@ class Expr:
 
     def __repr__(self):
         return f"Expr({self.text!r})"
+
+    @property
+    def formula(self):
+        """The expression as a cell's formula: ``=`` and its text."""
+        return "=" + self.text
 
     @staticmethod
     def wrap(x):
@@ -256,15 +261,20 @@ def total(x):
     return _call("SUM", x, fn=np.sum) if _is_expr(x) else _along_last(np.sum, x)
 
 
-def sumproduct(a, b):
+def sumproduct(a, *rest):
     """Sum of element-wise products: ``SUMPRODUCT()`` in Excel, which evaluates its arguments
-    as arrays, so ``(F>0)*F^3`` over a range works without an array formula.
+    as arrays, so ``(F>0)*F^3`` over a range works without an array formula (one argument:
+    the sum of that array; TRUE/FALSE inside need an arithmetic operator, ``(k=x)*r``, as
+    Excel's SUMPRODUCT counts a bare TRUE as 0).
 
     >>> sumproduct(Expr("F") ** 2, Expr("t")).text
     'SUMPRODUCT(F^2,t)'
     """
-    return _call("SUMPRODUCT", a, b, fn=lambda x, y: np.sum(np.multiply(x, y))) \
-        if _is_expr(a, b) else _along_last(np.sum, a * b)
+    arrays = (a,) + rest
+    if _is_expr(*arrays):
+        return _call("SUMPRODUCT", *arrays,
+                     fn=lambda *v: np.sum(functools.reduce(np.multiply, v)))
+    return _along_last(np.sum, functools.reduce(operator.mul, arrays))
 
 
 def peak_abs(x):
@@ -299,14 +309,26 @@ def maximum(a, b):
     return _call("MAX", a, b, fn=np.maximum) if _is_expr(a, b) else np.maximum(a, b)
 
 
+def _logical(name, decisive, a, b):
+    """``NAME(a,b)`` (AND or OR); its value decided by a known ``decisive`` value (FALSE for
+    AND, TRUE for OR) even where the other argument has none."""
+    e = _call(name, a, b)
+    values = [Expr.wrap(x).value for x in (a, b)]
+    if any(v is not None and not np.ndim(v) and bool(v) == decisive for v in values):
+        e.value = float(decisive)
+    elif all(v is not None for v in values):
+        logic = np.logical_or if decisive else np.logical_and
+        e.value = _plain(np.asarray(logic(*values), float))
+    return e
+
+
 def both(a, b):
     """Logical and: ``AND()`` in Excel.
 
     >>> both(Expr("f") == "euler", Expr("c") == "article").text
     'AND(f="euler",c="article")'
     """
-    return _call("AND", a, b, fn=lambda x, y: float(bool(x) and bool(y))) if _is_expr(a, b) \
-        else np.logical_and(a, b)
+    return _logical("AND", False, a, b) if _is_expr(a, b) else np.logical_and(a, b)
 
 
 def _if(cond, a, b):
@@ -316,16 +338,23 @@ def _if(cond, a, b):
 def lookup(table, key, keys, column=None, columns=None, value=None):
     """The entry of a table for ``key`` in its list ``keys`` (and, for a two-way table,
     ``column`` in ``columns``): ``INDEX(table,MATCH(key,keys,0)[,MATCH(column,columns,0)])``,
-    exact matches only. ``value`` is what the library finds there (the expression's value).
+    exact matches only. ``value`` is what the library finds there (the expression's value);
+    without it, a one-way lookup finds its value in the values of ``table`` and ``keys``
+    (lists; texts matched without regard to case), #N/A (NaN) where the key is missing.
 
     >>> lookup(Expr("tab_E"), Expr("screw_material"), Expr("materials")).text
     'INDEX(tab_E,MATCH(screw_material,materials,0))'
+    >>> lookup(Expr("E", value=[1.0, 2.0]), "Steel", Expr("m", value=["brass", "steel"])).value
+    2.0
     """
-    args = [table, _call("MATCH", key, keys, 0)]
+    match = _call_or_error("MATCH", lambda k, ks, _: next(
+        (float(n) for n, x in enumerate(ks, 1) if _same_text(x, k)), math.nan), key, keys, 0)
+    args = [table, match]
     if column is not None:
         args.append(_call("MATCH", column, columns, 0))
-    e = _call("INDEX", *args)
-    e.value = value
+    e = index(*args) if column is None else _call("INDEX", *args)
+    if value is not None or column is not None:
+        e.value = value
     return e
 
 
@@ -352,8 +381,7 @@ def _is_blank(v):
 
 def either(a, b):
     """Logical or: ``OR()`` in Excel."""
-    return _call("OR", a, b, fn=lambda x, y: float(bool(x) or bool(y))) if _is_expr(a, b) \
-        else np.logical_or(a, b)
+    return _logical("OR", True, a, b) if _is_expr(a, b) else np.logical_or(a, b)
 
 
 def where(cond, a, b):
@@ -533,6 +561,12 @@ def index(table, row):
     'b'
     """
     return _call_or_error("INDEX", lambda t, r: _plain(_entry(list(t), r)), table, row)
+
+
+def substitute(x, old, new):
+    """The text ``x`` with every ``old`` replaced by ``new``: ``SUBSTITUTE()`` in Excel."""
+    return _call_or_error("SUBSTITUTE", lambda v, o, n: excel_text(v).replace(
+        excel_text(o), excel_text(n)), x, old, new)
 
 
 def _same_text(a, b):

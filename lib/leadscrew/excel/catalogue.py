@@ -1,13 +1,23 @@
 """The RFQ catalogue sheet (hidden): the catalogues' screws and threads as the Purchasing
 sheet looks them up by designation, and the lookups into it."""
 
+import numpy as np
+
 from ..data import table as _table
+from ..formula import Expr, index, join, lower, substitute, sumproduct, where
 from .book import cell_ref, put_number_or_text, write_header, write_title
 
-__all__ = ["RFQ_SHEET", "write_rfq_catalogue", "rfq_lookup", "catalogue_row", "excel_text"]
+__all__ = ["RFQ_SHEET", "write_rfq_catalogue", "rfq_column", "rfq_entry",
+           "catalogue_row_formula"]
 
 #: the title of the catalogue sheet
 RFQ_SHEET = "RFQ catalogue"
+#: the catalogue sheet's columns by defined name: (column, entry of a row of ``book.rfq_rows``;
+#: None for the row number)
+_RFQ_COLUMNS = {"tab_rfq_row": ("A", None), "tab_rfq_key": ("B", 0), "tab_rfq_maker": ("D", 2),
+                "tab_rfq_nominal": ("E", 3), "tab_rfq_ca": ("F", 4), "tab_rfq_c0a": ("G", 5),
+                "tab_rfq_nut": ("H", 6), "tab_rfq_class": ("I", 7), "tab_rfq_source": ("J", 8),
+                "tab_rfq_note": ("K", 9)}
 
 
 def _nominal_name(entry):
@@ -62,39 +72,46 @@ def write_rfq_catalogue(book):
                          f"{nut} nut" if nut else "", cls.group(1) if cls else "",
                          short, "; ".join(e.notes)))
     book.rfq_rows = rows
-    book.rfq_keys = {row[0]: k + 1 for k, row in enumerate(rows)}
     for k, row in enumerate(rows):
         r = 5 + k
         ws.cell(r, 1, k + 1)
         for j, v in enumerate(row, 2):
             put_number_or_text(ws.cell(r, j), v)
     last = 4 + len(rows)
-    for name, col in (("tab_rfq_row", "A"), ("tab_rfq_key", "B"), ("tab_rfq_maker", "D"),
-                      ("tab_rfq_nominal", "E"), ("tab_rfq_ca", "F"), ("tab_rfq_c0a", "G"),
-                      ("tab_rfq_nut", "H"), ("tab_rfq_class", "I"), ("tab_rfq_source", "J"),
-                      ("tab_rfq_note", "K")):
+    for name, (col, _) in _RFQ_COLUMNS.items():
         book.name(name, cell_ref(ws.title, col, 5, col, last))
     ws.sheet_state = "hidden"
     return ws
 
 
-def rfq_lookup(ax, col):
-    """Excel expression: column ``col`` (a tab_rfq_* name) of the axis' catalogue row, '' when
-    the designation is not in the catalogues."""
-    row = ax.n("rfq_catalogue_row")
-    return f'IF({row}=0,"",""&INDEX({col},{row}))'
+def _cell_value(v):
+    """What a catalogue cell holds of ``v`` (:func:`put_number_or_text`): a number, or a text
+    ('' for none)."""
+    if isinstance(v, (int, float)) and not isinstance(v, bool):
+        return float(v)
+    return "" if v is None else str(v)
 
 
-def excel_text(x):
-    """A number as Excel's ``""&x`` writes it (an integer without a decimal point)."""
-    x = float(x)
-    return str(int(x)) if x.is_integer() else f"{x:.15g}"
+def rfq_column(book, name):
+    """The catalogue column ``name`` (a tab_rfq_* name) as an expression whose value is the
+    list its cells hold."""
+    j = _RFQ_COLUMNS[name][1]
+    rows = book.rfq_rows
+    if j is None:
+        return Expr(name, value=np.arange(1.0, len(rows) + 1))
+    values = [_cell_value(r[j]) for r in rows]
+    return Expr(name, value=np.array(values) if j == 0 else values)
 
 
-def catalogue_row(book, ax):
-    """The Purchasing sheet's catalogue row of the axis' designation (0: not catalogued) and
-    that row's data, as the ``rfq_catalogue_row`` formula finds them."""
-    key = ax.screw.designation.replace(" ", "").replace("\xa0", "").lower()
-    k = book.rfq_keys.get(key, 0)
-    return k, (book.rfq_rows[k - 1] if k else None)
+def rfq_entry(book, row, name):
+    """The catalogue column ``name`` at ``row`` (the axis' catalogue row, an expression) as a
+    text, '' where the designation is not in the catalogues (row 0)."""
+    return where(row == 0, "", join("", index(rfq_column(book, name), row)))
 
+
+def catalogue_row_formula(book, designation):
+    """The catalogue row of the designation (an expression; 0: not catalogued): the key
+    column matched by the designation without spaces, in lower case."""
+    key = lower(substitute(substitute(designation, " ", ""), "\xa0", ""))
+    return sumproduct((rfq_column(book, "tab_rfq_key") == key)
+                      * rfq_column(book, "tab_rfq_row"))

@@ -1,22 +1,30 @@
 """The Purchasing sheet: the request for quotation, one column per axis and one row per
 field (:data:`PURCHASE_FIELDS`), every value a live formula of the Inputs, the calculation
-sheets and the Checks, with the sizing status of each axis on top."""
+sheets and the Checks, with the sizing status of each axis on top.
 
-import numpy as np
+Every formula is an expression of :mod:`leadscrew.formula` over cells that carry the values
+they hold, so the value stored with each formula is the one its expression computes."""
+
+import functools
+import operator
 
 from openpyxl.styles import Alignment, Font, PatternFill
 from openpyxl.formatting.rule import FormulaRule
 from openpyxl.utils import get_column_letter
 
-from ..accuracy import accuracy_table, class_deviation, class_hits, class_rows
-from ..errors import InputError
-from ..formula import Expr, excel_number
-from ..supports import end_supports
+from ..accuracy import class_deviation, class_hits, in_band
+from ..cells import accuracy_columns, accuracy_rows, standard_used
+from ..formula import (Expr, absolute, blank, both, count_if, decimal_text, either, find,
+                       iferror, index, join, left, length, lookup, mid, number_of, pi,
+                       smallest, sumproduct, total, trim, vlookup, where)
+from ..life import rating_on_revolutions
 from ..units import deg
 from .book import (GREEN_DXF, RED_DXF, THIN, UNKNOWN, YELLOW, YELLOW_DXF, cell_ref,
                    put_formula, put_text, write_header)
-from .catalogue import RFQ_SHEET, catalogue_row, excel_text, rfq_lookup, write_rfq_catalogue
+from .catalogue import (RFQ_SHEET, catalogue_row_formula, rfq_column, rfq_entry,
+                        write_rfq_catalogue)
 from .formats import display_format, percent_format
+from .inputs import INPUTS, input_values
 
 __all__ = ["PURCHASE_FIELDS", "write_purchasing"]
 
@@ -33,27 +41,76 @@ _NOT_READY, _READY = "NOT READY", "READY"
 _BUYER_HINT = "(yellow: for the buyer or supplier to fill in)"
 _RED_FILL, _GREEN_FILL, _YELLOW_FILL = RED_DXF, GREEN_DXF, YELLOW_DXF
 _SECTION = PatternFill("solid", fgColor="D9E2F3")
+#: the Inputs rows by key: (type 'num' or 'text', optional)
+_INPUT_ROWS = {f"{g}.{f}": (typ, optional) for g, f, _, _, typ, optional, _ in INPUTS}
+
+
+class _Refs:
+    """The cells one axis' Purchasing formulas read, each an :class:`Expr` of its defined name
+    with the value the cell holds."""
+
+    def __init__(self, ax):
+        self.ax = ax
+        self._inputs = input_values(ax.axis, ax.profile, ax.screw, ax.inst, ax.motor, ax.req)
+
+    def input(self, key):
+        """An input in SI; a text input as its cell's text ('' when blank)."""
+        group, field = key.split(".")
+        v = self._inputs.get((group, field))
+        if _INPUT_ROWS[key][0] == "text":
+            v = "" if v is None else str(v)
+        return Expr(self.ax.i(key), value=v)
+
+    def quantity(self, key):
+        """A computed quantity of the calculation sheets, with the value of its formula
+        (else the library's)."""
+        v = self.ax.cells.values.get(key, UNKNOWN)
+        if v is UNKNOWN:
+            v = self.ax.value_of(key)
+        return Expr(self.ax.names[key], value=None if v is UNKNOWN else v)
+
+    def size(self, kind):
+        """The size of one display unit of ``kind``, from the Tables by the unit system."""
+        return lookup(Expr("unit_sizes"), kind, Expr("unit_kinds"), Expr(self.ax.n("units")),
+                      Expr("unit_systems"), value=self.ax.unit_size(kind))
+
+    def checks_column(self, col, values):
+        """Column ``col`` of the Checks sheet's check rows, with its values."""
+        first = 5
+        last = first + len(self.ax.report.checks) - 1
+        return Expr(cell_ref(self.ax.checks_sheet, col, first, col, last), value=values)
+
+
+def _formula(e, fmt=None):
+    """A Purchasing field of the formula ``e``: ('f', e, number format, e's value)."""
+    return ("f", e, fmt, e.value)
+
+
+def _number_format(value):
+    return display_format(value) if isinstance(value, (int, float)) else None
 
 
 def _end_text(end):
-    """Excel text of the end word ``end`` (an expression): what that journal carries."""
+    """What the journal of the end word ``end`` (an expression) carries: the end's own word
+    where it is none of :data:`_END_TEXT`."""
     out = end
     for word, text in _END_TEXT.items():
-        out = f'IF({end}="{word}","{text}",{out})'
+        out = where(end == word, text, out)
     return out
 
 
-def _end_machining(ax, which):
-    """Formula text (no '='): the journal of the drive end (``which`` 0) or the far end (1),
-    from the bearing arrangement of the speed supports (the span between the bearings); the
-    diameters, locknut thread and keyway are the drawing's."""
-    return f'"per drawing; journal for: "&{_end_text(_end_word(ax, which))}'
+def _end_word(supports, which):
+    """The drive-end (0) or far-end (1) word of the support case ``supports``
+    ('fixed-supported'): the text before or after its '-'."""
+    dash = find("-", supports)
+    return left(supports, dash - 1) if which == 0 else mid(supports, dash + 1, length(supports))
 
 
-def _end_word(ax, which):
-    """Excel expression: the drive-end (0) or far-end (1) word of the speed supports."""
-    s = ax.i("installation.speed_supports")
-    return (f'LEFT({s},FIND("-",{s})-1)' if which == 0 else f'MID({s},FIND("-",{s})+1,20)')
+def _journal(supports, which):
+    """The journal of the drive end (``which`` 0) or the far end (1), from the bearing
+    arrangement of the speed supports (the span between the bearings); the diameters,
+    locknut thread and keyway are the drawing's."""
+    return join("per drawing; journal for: ", _end_text(_end_word(supports, which)))
 
 
 #: Purchasing rows: (section, field, unit kind: a unit kind, '%' a fraction, '#' a count or
@@ -137,245 +194,187 @@ _ASK = {"hand of thread": "right-hand unless stated", "thread length": "per draw
         "RFQ number": "", "buyer contact": "", "engineering approval": "name, date"}
 
 
-def _purchase_values(ax, qty):
+def _status(ax, cells):
+    """The sizing status fields of one axis, from its Checks sheet: a failing axis must not
+    look ready to buy."""
+    checks = ax.report.checks
+    results = cells.checks_column("G", ["info" if c.limit is None else
+                                        "pass" if c.passed is not False else "FAIL"
+                                        for c in checks])
+    fails = count_if(results, "FAIL")
+    gov = ax.report.governing
+    governing = lookup(cells.checks_column("A", [c.name for c in checks]),
+                       Expr(ax.n("governing"), value=gov.key if gov else ""),
+                       cells.checks_column("B", [c.key for c in checks]))
+    passed = Expr(ax.n("passed"), value="yes" if ax.report.passed else "NO")
+    n_checks = sum(1 for c in checks if c.limit is not None)     # an info row is no check
+    see = f" (see {ax.checks_sheet})"
+    status = iferror(where(
+        passed == "yes", f"{_READY}: all {n_checks} checks pass",
+        where(fails == 0, f"{_NOT_READY}: a check gives an error{see}",
+              join(f"{_NOT_READY}: fails ", governing,
+                   where(fails > 1, join(" and ", fails - 1, " more"), ""), see))),
+        f"{_NOT_READY}: the checks give an error")
+    margins = cells.checks_column("F", [c.margin for c in checks if c.limit is not None])
+    least = iferror(smallest(margins), "error")
+    return {"sizing status": _formula(status),
+            "governing check": _formula(iferror(governing, "error")),
+            "least margin": _formula(least, percent_format(least.value if isinstance(
+                least.value, float) else 0))}
+
+
+def _accuracy(cells, small):
+    """The accuracy fields: the class, and its ep over the stroke and v300 from the
+    lead-accuracy table (the rows of the class as the calculation sheets find them)."""
+    grade = cells.input("screw.accuracy_grade")
+    std = cells.input("screw.accuracy_standard")
+    out = {"accuracy class": _formula(where(blank(grade), "not specified",
+                                            trim(join(std, " class ", grade))))}
+    rows = accuracy_rows(grade, standard_used(std))
+    col = accuracy_columns()
+    table = {k: col[k] for k in ("transport", "travel_min", "travel_max")}
+    travel = cells.input("profile.stroke")
+    hits = class_hits.expr(travel=travel, rows=rows, **table)
+    ep = class_deviation.expr(travel=travel, rows=rows, v300=col["v300"], ep=col["ep"], **table)
+    tr = table["transport"]
+    v300 = sumproduct(rows, (tr + (1 - tr) * in_band.expr(
+        travel=travel, travel_min=table["travel_min"], travel_max=table["travel_max"]))
+        * col["v300"])
+    no_class = where(blank(grade), "no class given", "class not in the table")
+    for fld, e in (("ep over the stroke", ep), ("v300", v300)):
+        shown = where(hits == 1, e / small, no_class)
+        out[fld] = _formula(shown, display_format(shown.value))
+    return out
+
+
+def _optional(cells, key, kind, absent):
+    """An optional requirement in display units, the text ``absent`` where it is blank."""
+    x = cells.input(key)
+    return where(blank(x), absent, x / cells.size(kind))
+
+
+def _purchase_values(ax, meta, row):
     """{field: (how, value, number format or None, stored value)} of one axis: ``how`` is 'f'
-    (a formula; the stored value is the library's value of it), 'buyer' (a blank for the
-    buyer), 'na' (does not apply to this screw) or 'num'."""
-    from ..accuracy import class_mask, in_band
-    from ..formula import sumproduct
-    from ..life import rating_on_basis, rating_on_revolutions
-    s = ax.screw
-    i, names = ax.i, ax.names
-    _, cat = catalogue_row(ax.book, ax)
-    # cat: (key, designation, maker, nominal, Ca, C0a, nut, class, source, note)
+    (a formula, an :class:`Expr`; the stored value is its value), 'buyer' (a blank for the
+    buyer), 'na' (does not apply to this screw) or 'num'. ``row`` is the axis' catalogue row
+    (an expression); ``meta`` the case's fields (its quantity)."""
+    cells = _Refs(ax)
+    I, Q, size = cells.input, cells.quantity, cells.size
+    book, names = ax.book, ax.names
 
-    def looked_up(j):
-        return "" if cat is None else "" if cat[j] is None else str(cat[j])
-
-    def disp(ref, kind, optional=False, value=None):
-        """A display-unit formula of the SI cell ``ref``."""
-        f = f"{ref}/{ax.size(kind)}"
+    def disp(x, kind, optional=False):
+        """The SI expression ``x`` in display units ('' where an optional input is blank)."""
+        e = x / size(kind)
         if optional:
-            f = f'IF({ref}="","",{f})'
-        v = None if value is None else ax.display(value, kind)
-        return ("f", "=" + f, display_format(v) if v is not None else "#,##0.00",
-                "" if v is None else v)
+            e = where(blank(x), "", e)
+        return _formula(e, _number_format(e.value) or "#,##0.00")
 
     def q(key, kind):
-        if key not in names:
-            return ("na", "n/a", None, None)
-        return disp(names[key], kind, value=ax.value_of(key))
+        return ("na", "n/a", None, None) if key not in names else disp(Q(key), kind)
 
-    def inp(key, kind, optional=False):
-        value = getattr(s, key.split(".")[1], None) if key.startswith("screw.") else None
-        return disp(i(key), kind, optional, value)
+    def inp(key, kind):
+        return disp(I(key), kind, optional=_INPUT_ROWS[key][1])
 
-    ball, thread = ax.ball, not ax.ball
+    def rfq(name):
+        return rfq_entry(book, row, name)
+
+    ball = ax.ball
     na = ("na", "n/a", None, None)
-    out = {}
-    # sizing status, from the Checks sheet: a failing axis must not look ready to buy
-    cks = ax.report.checks
-    gov = ax.report.governing
-    first, last = 5, 5 + len(cks) - 1
-    col = lambda c: cell_ref(ax.checks_sheet, c, first, c, last)        # noqa: E731
-    fails = f'COUNTIF({col("G")},"FAIL")'
-    n_fail = sum(1 for c in cks if c.passed is False)
-    gov_name = f'INDEX({col("A")},MATCH({ax.n("governing")},{col("B")},0))'
-    n_checks = sum(1 for c in cks if c.limit is not None)     # an info row is no check
-    if ax.report.passed:
-        status = f"{_READY}: all {n_checks} checks pass"
-    else:
-        status = (f"{_NOT_READY}: fails {gov.name}" + (f" and {n_fail - 1} more"
-                                                       if n_fail > 1 else "")
-                  + f" (see {ax.checks_sheet})")
-    out["sizing status"] = ("f", (
-        f'=IFERROR(IF({ax.n("passed")}="yes","{_READY}: all {n_checks} checks pass",'
-        f'IF({fails}=0,"{_NOT_READY}: a check gives an error (see {ax.checks_sheet})",'
-        f'"{_NOT_READY}: fails "&{gov_name}&IF({fails}>1," and "&({fails}-1)&" more","")'
-        f'&" (see {ax.checks_sheet})")),"{_NOT_READY}: the checks give an error")'), None,
-        status)
-    out["governing check"] = ("f", f'=IFERROR({gov_name},"error")', None,
-                              gov.name if gov else UNKNOWN)
-    out["least margin"] = ("f", f'=IFERROR(MIN({col("F")}),"error")',
-                           percent_format(gov.margin if gov else 0),
-                           gov.margin if gov else UNKNOWN)
+    buyer = ("buyer", "", None, None)
+    kind = I("screw.kind")
+    out = _status(ax, cells)
     # the screw
-    out["maker"] = ("f", "=" + rfq_lookup(ax, "tab_rfq_maker"), None, looked_up(2))
-    out["designation"] = ("f", f"={i('screw.designation')}", None, s.designation)
-    out["screw type"] = ("f", f'={i("screw.kind")}&IF({i("screw.kind")}="ball"," screw",'
-                              f'" lead screw")', None,
-                         s.kind + (" screw" if ball else " lead screw"))
-    out["nominal size (catalogue)"] = ("f", "=" + rfq_lookup(ax, "tab_rfq_nominal"), None,
-                                       looked_up(3))
+    out["maker"] = _formula(rfq("tab_rfq_maker"))
+    out["designation"] = _formula(I("screw.designation"))
+    out["screw type"] = _formula(join(kind, where(kind == "ball", " screw", " lead screw")))
+    out["nominal size (catalogue)"] = _formula(rfq("tab_rfq_nominal"))
     out["shaft outer diameter"] = inp("screw.nominal_diameter", "length")
     out["lead"] = inp("screw.lead", "length")
-    out["starts"] = ("f", f"={i('screw.starts')}", "0", float(s.starts))
+    out["starts"] = _formula(I("screw.starts"), "0")
     out["overall length"] = inp("screw.length", "length")
-    out["material"] = ("f", f"={i('screw.material')}", None, s.material)
+    out["material"] = _formula(I("screw.material"))
     for fld in ("hand of thread", "thread length", "heat treatment", "surface"):
-        out[fld] = ("buyer", "", None, None)
+        out[fld] = buyer
     # load ratings
+    source = index(rfq_column(book, "tab_rfq_source"), row)
     if ball:
         # the basis the catalogue states, and the required Ca on that basis (the sizing
         # works on 10^6 revolutions: leadscrew.life.rating_on_basis converts back)
-        out["rating basis"] = ("f", f'=IF({i("screw.rating_basis")}="1e6 in",'
-                                    f'"{_RATING_BASIS_IN}","{_RATING_BASIS}")', None,
-                               _RATING_BASIS_IN if s.rating_basis == "1e6 in"
-                               else _RATING_BASIS)
-        out["catalogue Ca"] = inp("screw.dynamic_rating", "force", optional=True)
-        out["catalogue C0a"] = inp("screw.static_rating", "force", optional=True)
+        out["rating basis"] = _formula(where(I("screw.rating_basis") == "1e6 in",
+                                             _RATING_BASIS_IN, _RATING_BASIS))
+        out["catalogue Ca"] = inp("screw.dynamic_rating", "force")
+        out["catalogue C0a"] = inp("screw.static_rating", "force")
         if "required_dynamic_rating" in names:
-            on_basis = rating_on_revolutions.expr(
-                rating=Expr(names["required_dynamic_rating"]),
-                lead=Expr(names["rating_basis_travel"]), basis_travel=Expr(i("screw.lead")))
-            out["required Ca"] = disp(f"({on_basis.text})", "force", value=rating_on_basis(
-                ax.value_of("required_dynamic_rating"), s.lead, s.rating_basis))
+            out["required Ca"] = disp(rating_on_revolutions.expr(
+                rating=Q("required_dynamic_rating"), lead=Q("rating_basis_travel"),
+                basis_travel=I("screw.lead")), "force")
         else:
             out["required Ca"] = ("na", "no life required", None, None)
         out["required C0a"] = q("required_static_rating", "force")
         out["nut load rating"] = na
-        row = ax.n("rfq_catalogue_row")
-        ca, c0a = i("screw.dynamic_rating"), i("screw.static_rating")
-        if cat is None:
-            entry = "not in the catalogues: the supplier to confirm Ca and C0a"
-        elif (abs(cat[4] - (s.dynamic_rating or 0)) <= 0.5
-              and abs(cat[5] - (s.static_rating or 0)) <= 0.5):
-            entry = "Ca, C0a as catalogued: " + cat[8]
-        else:
-            entry = (f"the Inputs differ from the catalogue (Ca {excel_text(cat[4])} N, "
-                     f"C0a {excel_text(cat[5])} N): check")
-        out["catalogue entry"] = ("f", (
-            f'=IF({row}=0,"not in the catalogues: the supplier to confirm Ca and C0a",'
-            f'IF(AND(ABS(INDEX(tab_rfq_ca,{row})-{ca})<=0.5,'
-            f'ABS(INDEX(tab_rfq_c0a,{row})-{c0a})<=0.5),"Ca, C0a as catalogued: "&'
-            f'INDEX(tab_rfq_source,{row}),"the Inputs differ from the catalogue (Ca "&'
-            f'INDEX(tab_rfq_ca,{row})&" N, C0a "&INDEX(tab_rfq_c0a,{row})&" N): check"))'),
-            None, entry)
+        ca, c0a = I("screw.dynamic_rating"), I("screw.static_rating")
+        cat_ca = index(rfq_column(book, "tab_rfq_ca"), row)
+        cat_c0a = index(rfq_column(book, "tab_rfq_c0a"), row)
+        out["catalogue entry"] = _formula(where(
+            row == 0, "not in the catalogues: the supplier to confirm Ca and C0a",
+            where(both(absolute(cat_ca - ca) <= 0.5, absolute(cat_c0a - c0a) <= 0.5),
+                  join("Ca, C0a as catalogued: ", source),
+                  join("the Inputs differ from the catalogue (Ca ", cat_ca, " N, C0a ",
+                       cat_c0a, " N): check"))))
     else:
-        out["rating basis"] = ("f", f'=IF({i("screw.kind")}="ball","{_RATING_BASIS}",'
-                                    f'"nut load rating (the nut maker\'s value to confirm)")',
-                               None, "nut load rating (the nut maker's value to confirm)")
+        out["rating basis"] = _formula(where(
+            kind == "ball", _RATING_BASIS,
+            "nut load rating (the nut maker's value to confirm)"))
         for fld in ("catalogue Ca", "catalogue C0a", "required Ca", "required C0a"):
             out[fld] = na
-        out["nut load rating"] = inp("screw.nut_rating", "force", optional=True)
-        row = ax.n("rfq_catalogue_row")
-        entry = ("not in the catalogues: the supplier to state the nut rating" if cat is None
-                 else cat[8] + ("" if not cat[9] else "; " + cat[9]))
-        out["catalogue entry"] = ("f", (
-            f'=IF({row}=0,"not in the catalogues: the supplier to state the nut rating",'
-            f'INDEX(tab_rfq_source,{row})&IF(INDEX(tab_rfq_note,{row})="","","; "&'
-            f'INDEX(tab_rfq_note,{row})))'), None, entry)
+        out["nut load rating"] = inp("screw.nut_rating", "force")
+        note = index(rfq_column(book, "tab_rfq_note"), row)
+        out["catalogue entry"] = _formula(where(
+            row == 0, "not in the catalogues: the supplier to state the nut rating",
+            join(source, where(note == "", "", join("; ", note)))))
     # the nut
     if ball:
-        out["nut type"] = ("f", f'=IF({i("screw.kind")}="ball",' + rfq_lookup(
-            ax, "tab_rfq_nut") + ',"thread nut")', None, looked_up(6))
-    else:
-        out["nut type"] = ("f", f'="thread nut, "&{i("screw.nut_material")}', None,
-                           f"thread nut, {s.nut_material or ''}")
-    if thread:
-        out["nut material"] = ("f", f'={i("screw.nut_material")}', None, s.nut_material)
-        cls = looked_up(7)
-        out["thread form and class"] = ("f", (
-            f'=IF({i("screw.kind")}="acme","Acme 29° (ASME B1.5)",'
-            f'"trapezoidal 30° (ISO 2904)")&IF(' + rfq_lookup(ax, "tab_rfq_class")
-            + '="",", class: to state",", class "&' + rfq_lookup(ax, "tab_rfq_class")
-            + ")"), None,
-            ("Acme 29° (ASME B1.5)" if s.kind == "acme" else "trapezoidal 30° (ISO 2904)")
-            + (", class: to state" if not cls else f", class {cls}"))
-    else:
+        out["nut type"] = _formula(where(kind == "ball", rfq("tab_rfq_nut"), "thread nut"))
         out["nut material"] = out["thread form and class"] = na
-    out["flange shape and orientation"] = ("buyer", "", None, None)
-    out["wipers / seals"] = ("buyer", "", None, None)
+    else:
+        out["nut type"] = _formula(join("thread nut, ", I("screw.nut_material")))
+        out["nut material"] = _formula(I("screw.nut_material"))
+        cls = rfq("tab_rfq_class")
+        out["thread form and class"] = _formula(join(
+            where(kind == "acme", "Acme 29° (ASME B1.5)", "trapezoidal 30° (ISO 2904)"),
+            where(cls == "", ", class: to state", join(", class ", cls))))
+    out["flange shape and orientation"] = buyer
+    out["wipers / seals"] = buyer
     if ball:
-        pm = i("screw.preload_method")
-        out["preload class"] = ("f", f'=IF({pm}="none","no preload (standard backlash)",{pm})',
-                                None, "no preload (standard backlash)"
-                                if s.preload_method == "none" else s.preload_method)
+        pm = I("screw.preload_method")
+        out["preload class"] = _formula(where(pm == "none", "no preload (standard backlash)",
+                                              pm))
         out["preload"] = inp("screw.preload", "force")
-        ratio = s.preload / s.dynamic_rating if s.dynamic_rating else ""
-        out["preload / Ca"] = ("f", f'=IF(OR({i("screw.dynamic_rating")}="",'
-                                    f'{i("screw.dynamic_rating")}=0),"",{i("screw.preload")}/'
-                                    f'{i("screw.dynamic_rating")})', percent_format(ratio or 0),
-                               ratio)
+        ca = I("screw.dynamic_rating")
+        ratio = where(either(blank(ca), ca == 0), "", I("screw.preload") / ca)
+        out["preload / Ca"] = _formula(ratio, percent_format(ratio.value or 0))
         out["preload torque"] = q("preload_torque", "torque")
     else:
         out["preload class"] = out["preload"] = out["preload / Ca"] = na
         out["preload torque"] = na
     out["backlash of the nut"] = inp("screw.backlash", "small_length")
-    bl = ax.req.backlash
-    out["allowed backlash"] = ("f", f'=IF({i("requirements.backlash")}="","not required",'
-                                    f'{i("requirements.backlash")}/{ax.size("small_length")})',
-                               display_format(ax.display(bl, "small_length"))
-                               if bl is not None else None,
-                               "not required" if bl is None else ax.display(bl, "small_length"))
-    # accuracy: the class, and its ep over the stroke and v300 from the lead-accuracy table
-    grade, std = i("screw.accuracy_grade"), i("screw.accuracy_standard")
-    g_text = str(s.accuracy_grade or "")
-    out["accuracy class"] = ("f", f'=IF({grade}="","not specified",TRIM({std}&" class "&'
-                                  f'{grade}))', None,
-                             "not specified" if not g_text else " ".join(
-                                 f"{s.accuracy_standard or ''} class {g_text}".split()))
-    used = (f'IF(TRIM({std})="","",IFERROR(VLOOKUP(LOWER(TRIM({std})),tab_accuracy_aliases,2,'
-            f'FALSE),{std}))')
-    rows = class_rows.expr(grade_match=f'(tab_accuracy_grade=TRIM(""&{grade}))',
-                           standard_given=f'({used}<>"")',
-                           standard_match=f"(tab_accuracy_standard={used})")
-    table = dict(transport=Expr("tab_accuracy_transport"), travel_min=Expr("tab_accuracy_min"),
-                 travel_max=Expr("tab_accuracy_max"))
-    travel = Expr(i("profile.stroke"))
-    hits = class_hits.expr(travel=travel, rows=rows, **table)
-    ep = class_deviation.expr(travel=travel, rows=rows, v300=Expr("tab_accuracy_v300"),
-                              ep=Expr("tab_accuracy_ep"), **table)
-    tr = table["transport"]
-    v300 = sumproduct(rows, (tr + (1 - tr) * in_band(travel, table["travel_min"],
-                                                     table["travel_max"]))
-                      * Expr("tab_accuracy_v300"))
-    small = ax.size("small_length")
-    no_class = f'IF({grade}="","no class given","class not in the table")'
-    no_class_text = "no class given" if not g_text else "class not in the table"
-    ep_value = v300_value = no_class_text
-    if g_text:
-        try:
-            tab = accuracy_table()
-            mask = class_mask(g_text, s.accuracy_standard)
-            stroke = ax.profile.stroke
-            cols = dict(transport=tab["transport"], travel_min=tab["travel_min"],
-                        travel_max=tab["travel_max"])
-            if class_hits(stroke, mask, **cols) == 1:
-                ep_value = ax.display(float(class_deviation(
-                    stroke, mask, v300=tab["v300"], ep=tab["ep"], **cols)), "small_length")
-                t = tab["transport"]
-                v300_value = ax.display(float(np.sum(mask * (t + (1 - t) * in_band(
-                    stroke, tab["travel_min"], tab["travel_max"])) * tab["v300"])),
-                    "small_length")
-        except InputError:                   # a class the table does not hold
-            pass
-    out["ep over the stroke"] = ("f", f'=IF({hits.text}=1,({ep.text})/{small},{no_class})',
-                                 display_format(ep_value), ep_value)
-    out["v300"] = ("f", f'=IF({hits.text}=1,({v300.text})/{small},{no_class})',
-                   display_format(v300_value), v300_value)
-    acc = ax.req.accuracy
-    out["required positioning accuracy"] = (
-        "f", f'=IF({i("requirements.accuracy")}="","not required",'
-             f'{i("requirements.accuracy")}/{small})',
-        display_format(ax.display(acc, "small_length")) if acc is not None else None,
-        "not required" if acc is None else ax.display(acc, "small_length"))
+    small = size("small_length")
+    allowed = _optional(cells, "requirements.backlash", "small_length", "not required")
+    out["allowed backlash"] = _formula(allowed, _number_format(allowed.value))
+    out.update(_accuracy(cells, small))
+    accuracy = _optional(cells, "requirements.accuracy", "small_length", "not required")
+    out["required positioning accuracy"] = _formula(accuracy, _number_format(accuracy.value))
     # ends and supports
-    speed_sup = end_supports(ax.inst.speed_supports)
-    drive_end, far_end = (_END_TEXT.get(w, w) for w in speed_sup.split("-", 1))
-    out["drive-end journal"] = ("f", "=" + _end_machining(ax, 0), None,
-                                "per drawing; journal for: " + drive_end)
-    out["far-end journal"] = ("f", "=" + _end_machining(ax, 1), None,
-                              "per drawing; journal for: " + far_end)
-    sp = i("installation.speed_supports")
-    out["bearing arrangement"] = ("f", '="drive end: "&' + _end_text(_end_word(ax, 0))
-                                  + '&"; far end: "&' + _end_text(_end_word(ax, 1)), None,
-                                  f"drive end: {drive_end}; far end: {far_end}")
-    out["end drawing no."] = ("buyer", "", None, None)
-    out["support units"] = ("buyer", "", None, None)
-    out["end supports (buckling / speed)"] = (
-        "f", f'={i("installation.buckling_supports")}&" / "&{sp}', None,
-        f"{end_supports(ax.inst.buckling_supports)} / {speed_sup}")
+    speed = I("installation.speed_supports")
+    out["drive-end journal"] = _formula(_journal(speed, 0))
+    out["far-end journal"] = _formula(_journal(speed, 1))
+    out["bearing arrangement"] = _formula(join(
+        "drive end: ", _end_text(_end_word(speed, 0)),
+        "; far end: ", _end_text(_end_word(speed, 1))))
+    out["end drawing no."] = buyer
+    out["support units"] = buyer
+    out["end supports (buckling / speed)"] = _formula(join(
+        I("installation.buckling_supports"), " / ", speed))
     # operating data
     out["peak axial load"] = q("peak_force", "force")
     out["mean axial load"] = q("equivalent_load" if ball else "rms_force", "force")
@@ -383,65 +382,64 @@ def _purchase_values(ax, qty):
     if "mean_screw_speed" in names:
         out["mean screw speed"] = q("mean_screw_speed", "speed")
     else:
-        from ..life import time_mean as mean
-        from ..model import phase_screw_speed
-        table_ = ax.report.phase_table
-        w = np.array([phase_screw_speed(p.distance, p.time, s.lead) for p in table_.phases])
-        t = np.array([p.time for p in table_.phases])
-        value = ax.display(float(mean(w, t)), "speed")
         # the time mean of the phases' screw speeds, sum(d)/sum(t)·2π/lead (a phase's speed
         # is its distance over its time): from the phase table's distance and time columns,
         # which every layout of the Phases sheet writes
-        out["mean screw speed"] = ("f", f'=SUM({ax.n("phase_distance")})/SUM('
-                                   f'{ax.n("phase_time")})*2*PI()/{i("screw.lead")}/'
-                                   f'{ax.size("speed")}', display_format(value), value)
+        phases = ax.report.phase_table
+        distance = Expr(ax.n("phase_distance"), value=phases.distances)
+        time = Expr(ax.n("phase_time"), value=phases.times)
+        out["mean screw speed"] = disp(total(distance) / total(time) * 2 * pi
+                                       / I("screw.lead"), "speed")
     out["peak linear speed"] = q("move_peak_speed", "linear_speed")
-    out["stroke"] = disp(i("profile.stroke"), "length", value=ax.profile.stroke)
-    lh = i("requirements.life_hours")
-    life = ax.req.life_hours
-    out["required life"] = ("f", f'=IF({lh}="","not specified",{lh}/{ax.size("hours")})',
-                            "#,##0", "not specified" if life is None
-                            else ax.display(life, "hours"))
+    out["stroke"] = inp("profile.stroke", "length")
+    life = _optional(cells, "requirements.life_hours", "hours", "not specified")
+    out["required life"] = _formula(life, "#,##0")
     out["rating life"] = q("life_hours", "hours") if ball else na
-    if ball:
-        out["rating life"] = (*out["rating life"][:2], display_format(
-            out["rating life"][3]), out["rating life"][3])
-    o = i("axis.orientation")
-    orient = ax.axis.orientation
-    out["orientation"] = ("f", f'=IF({o}="inclined","inclined "&TEXT({i("axis.incline")}'
-                               f'/{excel_number(deg)},"0.0")&"°",{o})', None,
-                          f"inclined {ax.axis.incline:.1f}°" if orient == "inclined"
-                          else orient)
-    back = names["back_efficiency"]
-    locks = ax.value_of("back_efficiency") <= 0
-    out["self-locking"] = ("f", f'=IF({back}<=0,"yes (back-driving efficiency <= 0)",'
-                                f'"no (the load back-drives the screw)")', None,
-                           "yes (back-driving efficiency <= 0)" if locks
-                           else "no (the load back-drives the screw)")
-    out["brake"] = ("f", f'=IF({o}="horizontal","not needed (horizontal axis)",IF({back}<=0,'
-                         f'"not needed to hold (self-locking)","needed: the load back-drives '
-                         f'the screw"))', None,
-                    "not needed (horizontal axis)" if orient == "horizontal" else
-                    "not needed to hold (self-locking)" if locks else
-                    "needed: the load back-drives the screw")
+    o = I("axis.orientation")
+    out["orientation"] = _formula(where(o == "inclined", join(
+        "inclined ", decimal_text(I("axis.incline") / deg, 1), "°"), o))
+    locks = Q("back_efficiency") <= 0
+    out["self-locking"] = _formula(where(locks, "yes (back-driving efficiency <= 0)",
+                                         "no (the load back-drives the screw)"))
+    out["brake"] = _formula(where(o == "horizontal", "not needed (horizontal axis)",
+                                  where(locks, "not needed to hold (self-locking)",
+                                        "needed: the load back-drives the screw")))
     out["holding torque"] = q("holding_torque", "torque")
     if out["holding torque"][0] == "na":
         out["holding torque"] = ("na", "n/a (horizontal at export)", None, None)
-    out["lubricant"] = ("buyer", "", None, None)
-    out["relubrication interval"] = ("buyer", "", None, None)
+    out["lubricant"] = buyer
+    out["relubrication interval"] = buyer
     # commercial
+    qty = meta.get("quantity", 1)
     if isinstance(qty, dict):
         out["quantity per machine"] = ("num", qty.get(ax.title, 1), "0", None)
     else:
-        try:
-            number = float(qty)
-        except (TypeError, ValueError):
-            number = 1.0
-        out["quantity per machine"] = ("f", '=IFERROR(VALUE(""&VLOOKUP("quantity",case_meta,2,'
-                                            'FALSE)),1)', "0", number)
+        out["quantity per machine"] = _formula(iferror(number_of(
+            _case_text(meta, "quantity")), 1), "0")
     for fld in ("spares", "required date") + _RFQ_WIDE:
-        out[fld] = ("buyer", "", None, None)
+        out[fld] = buyer
     return out
+
+
+def _case_meta(meta):
+    """The case block of the Tables sheet (``case_meta``) with the values its cells hold
+    (:func:`leadscrew.excel.book.write_meta`)."""
+    from .book import META_KEYS
+    rows = []
+    for key in META_KEYS:
+        value = meta.get(key, {"units": "metric", "quantity": 1, "machine": False}.get(key, ""))
+        if key == "quantity" and isinstance(value, int) and not isinstance(value, bool):
+            rows.append((key, float(value)))
+        elif key == "machine":
+            rows.append((key, "yes" if value else "no"))
+        else:
+            rows.append((key, "" if value is None else str(value)))
+    return Expr("case_meta", value=rows)
+
+
+def _case_text(meta, key):
+    """A field of the case block as a text (#N/A where the block has no such field)."""
+    return join("", vlookup(key, _case_meta(meta), 2))
 
 
 def write_purchasing(book, axes, meta):
@@ -454,60 +452,44 @@ def write_purchasing(book, axes, meta):
     # the catalogue row of each axis' designation (0: not catalogued)
     put_text(cat["M4"], "axis").font = Font(bold=True)
     put_text(cat["N4"], "catalogue row of its designation").font = Font(bold=True)
+    rows = []
     for k, ax in enumerate(axes):
         r = 5 + k
         put_text(cat.cell(r, 13), ax.title)
-        put_formula(book, cat.cell(r, 14), f'=SUMPRODUCT((tab_rfq_key=LOWER(SUBSTITUTE('
-                    f'SUBSTITUTE({ax.i("screw.designation")}," ",""),CHAR(160),"")))*tab_rfq_row)',
-                    float(catalogue_row(book, ax)[0]))
+        found = catalogue_row_formula(book, Expr(ax.i("screw.designation"),
+                                                 value=ax.screw.designation))
+        _put(book, cat.cell(r, 14), found)
         book.name(ax.n("rfq_catalogue_row"), cell_ref(cat.title, "N", r))
+        rows.append(Expr(ax.n("rfq_catalogue_row"), value=found.value))
 
     ws = book.wb.create_sheet("Purchasing")
     nax = len(axes)
     last_col = get_column_letter(2 + nax)
-    meta_of = lambda key: f'IFERROR(""&VLOOKUP("{key}",case_meta,2,FALSE),"")'  # noqa: E731
+    meta_of = lambda key: iferror(_case_text(meta, key), "")  # noqa: E731
     put_text(ws["A1"], "Request for quotation: lead screws" if all(not a.ball for a in axes)
              else "Request for quotation: ball screws" if all(a.ball for a in axes)
              else "Request for quotation: screws").font = Font(bold=True, size=14)
-    meta_text = lambda key: "" if meta.get(key) is None else str(meta.get(key))  # noqa: E731
-    put_formula(book, ws["A2"], f'="case "&{meta_of("name")}&", revision "&{meta_of("revision")}'
-                f'&", date "&{meta_of("date")}', f"case {meta_text('name')}, revision "
-                f"{meta_text('revision')}, date {meta_text('date')}")
+    _put(book, ws["A2"], join("case ", meta_of("name"), ", revision ", meta_of("revision"),
+                              ", date ", meta_of("date")))
     ws["A2"].font = Font(italic=True, color="555555")
     ws.merge_cells(f"A2:{last_col}2")
     if meta.get("notes"):
         ws.merge_cells(f"A3:{last_col}3")
-        put_formula(book, ws["A3"], "=" + meta_of("notes"), meta_text("notes"))
+        _put(book, ws["A3"], meta_of("notes"))
         ws["A3"].alignment = Alignment(wrap_text=True, vertical="top")
         ws.row_dimensions[3].height = 15 * max(1, min(4, len(str(meta["notes"])) //
                                                       (36 + 30 * nax) + 1))
     # the verdict of the whole request
-    failing = "+".join(f'IFERROR(--({ax.n("passed")}<>"yes"),1)' for ax in axes)
-    names = "&".join(f'IF(IFERROR({ax.n("passed")}="yes",FALSE),"","{ax.title} ")'
-                     for ax in axes)
-    verdict = (f'=IF({failing}=0,"{_READY} TO QUOTE: every axis passes its sizing checks",'
-               f'"{_NOT_READY} TO BUY: "&' +
-               (f'"sizing fails on axis "&TRIM({names})&" (see the sizing status)")'
-                if nax > 1 else '"the sizing checks fail (see the sizing status)")'))
-    failing_axes = [ax.title for ax in axes if not ax.report.passed]
-    put_formula(book, ws["A4"], verdict,
-                f"{_READY} TO QUOTE: every axis passes its sizing checks" if not failing_axes
-                else f"{_NOT_READY} TO BUY: " + (
-                 f"sizing fails on axis {' '.join(failing_axes)} (see the sizing status)"
-                 if nax > 1 else "the sizing checks fail (see the sizing status)"))
+    _put(book, ws["A4"], _verdict(axes))
     ws["A4"].font = Font(bold=True, size=12)
     ws.merge_cells(f"A4:{last_col}4")
     ws.row_dimensions[4].height = 20
-    ws.conditional_formatting.add("A4", FormulaRule(formula=[f'LEFT($A$4,9)="{_NOT_READY}"'],
-                                                    fill=_RED_FILL))
-    ws.conditional_formatting.add("A4", FormulaRule(formula=[f'LEFT($A$4,5)="{_READY}"'],
-                                                    fill=_GREEN_FILL))
+    _colour_by_verdict(ws, "A4", Expr("$A$4"))
     write_header(ws, 5, ["item", "unit"] + [f"axis {ax.title}" if ax.prefix else "value"
                                             for ax in axes],
                  [34, 9] + [34 if nax > 1 else 46] * nax)
     ws.row_dimensions[5].height = 18
-    qty = meta.get("quantity", 1)
-    values = [_purchase_values(ax, qty) for ax in axes]
+    values = [_purchase_values(ax, meta, row) for ax, row in zip(axes, rows)]
     r = 6
     section = None
     status_rows, field_rows = [], []
@@ -543,7 +525,7 @@ def write_purchasing(book, axes, meta):
             if wide and j > 0:
                 continue
             if how == "f":
-                put_formula(book, c, val, stored)
+                _put(book, c, val)
             elif how == "num":
                 c.value = val
             else:
@@ -569,18 +551,14 @@ def write_purchasing(book, axes, meta):
     last = r - 1
     # live colours: the status red or green, and any blank a formula gives yellow
     for sr in status_rows:
-        rng = f"C{sr}:{last_col}{sr}"
-        ws.conditional_formatting.add(rng, FormulaRule(
-            formula=[f'LEFT(C{sr},9)="{_NOT_READY}"'], fill=_RED_FILL, font=Font(bold=True)))
-        ws.conditional_formatting.add(rng, FormulaRule(
-            formula=[f'LEFT(C{sr},5)="{_READY}"'], fill=_GREEN_FILL, font=Font(bold=True)))
+        _colour_by_verdict(ws, f"C{sr}:{last_col}{sr}", Expr(f"C{sr}"), Font(bold=True))
     ranges, start = [], field_rows[0]
     for a, b in zip(field_rows, field_rows[1:] + [None]):
         if b != a + 1:                      # a block of field rows ends (a section follows)
             ranges.append(f"C{start}:{last_col}{a}")
             start = b
     ws.conditional_formatting.add(" ".join(ranges), FormulaRule(
-        formula=[f'LEN(C{field_rows[0]})=0'], fill=_YELLOW_FILL))
+        formula=[(length(Expr(f"C{field_rows[0]}")) == 0).text], fill=_YELLOW_FILL))
     r = last + 1
     note = ws.cell(r, 1)
     put_text(note, "Every value is a live formula of the Inputs, the calculation sheets and the "
@@ -594,6 +572,35 @@ def write_purchasing(book, axes, meta):
     ws.freeze_panes = "C6"
     ws.print_area = f"A1:{last_col}{r}"
     ws.print_title_rows = "5:5"
+
+
+def _put(book, cell, e):
+    """Write the formula ``e`` into ``cell`` with its value."""
+    return put_formula(book, cell, e.formula, e.value)
+
+
+def _verdict(axes):
+    """The verdict of the whole request: ready to quote when every axis passes its sizing
+    checks (an axis whose checks give an error counts as failing)."""
+    passed = [Expr(ax.n("passed"), value="yes" if ax.report.passed else "NO") for ax in axes]
+    failing = functools.reduce(operator.add, (iferror(where(p != "yes", 1, 0), 1)
+                                              for p in passed))
+    if len(axes) > 1:
+        which = join(*(where(iferror(p == "yes", False), "", f"{ax.title} ")
+                       for ax, p in zip(axes, passed)))
+        fails = join(f"{_NOT_READY} TO BUY: sizing fails on axis ", trim(which),
+                     " (see the sizing status)")
+    else:
+        fails = f"{_NOT_READY} TO BUY: the sizing checks fail (see the sizing status)"
+    return where(failing == 0, f"{_READY} TO QUOTE: every axis passes its sizing checks", fails)
+
+
+def _colour_by_verdict(ws, cells, first, font=None):
+    """Red where the text of the cells (``first``, the top left cell, an expression) begins
+    NOT READY, green where it begins READY."""
+    for word, fill in ((_NOT_READY, _RED_FILL), (_READY, _GREEN_FILL)):
+        ws.conditional_formatting.add(cells, FormulaRule(
+            formula=[(left(first, len(word)) == word).text], fill=fill, font=font))
 
 
 def _lines_of(ax, fld, how, val, width):
