@@ -8,7 +8,7 @@ from openpyxl.styles import Alignment, Font
 from openpyxl.worksheet.datavalidation import DataValidation
 
 from .. import schema
-from ..formula import excel_number
+from ..formula import Expr, blank, excel_number, lookup, where
 from ..motion import PHASE_NAMES
 from ..schema import field_of as schema_field
 from ..supports import end_supports
@@ -17,7 +17,8 @@ from .book import (EXTRA_KINDS, GREY, THIN, YELLOW, cell_ref, put_formula, put_t
                    write_header, write_title)
 from .formats import display_format, input_format
 
-__all__ = ["INPUTS", "GROUP_PREFIX", "input_name", "input_values", "snap", "write_inputs"]
+__all__ = ["INPUTS", "GROUP_PREFIX", "input_name", "input_values", "snap", "write_inputs",
+           "unit_size"]
 
 
 def _inputs():
@@ -83,6 +84,13 @@ def snap(x):
     return float(f"{x:.15g}") if math.isfinite(x) else x
 
 
+def unit_size(ax, kind):
+    """The size of one display unit of ``kind`` in the axis' unit system, looked up on the
+    Tables sheet (an expression with its value)."""
+    return lookup(Expr("unit_sizes"), kind, Expr("unit_kinds"), Expr(ax.n("units")),
+                  Expr("unit_systems"), value=ax.unit_size(kind))
+
+
 def write_inputs(ax):
     """The Inputs sheet of the axis ``ax`` (:class:`leadscrew.excel.calculation.AxisSheets`):
     one row per :data:`INPUTS` row, the yellow cell in display units and its SI cell named."""
@@ -103,7 +111,7 @@ def write_inputs(ax):
     ws["D3"].alignment = Alignment(wrap_text=True, vertical="top")
     ws.merge_cells("D3:F3")                   # within the printed columns, not past them
     ws.row_dimensions[3].height = 24
-    dv = DataValidation(type="list", formula1=f'"{ax.units.name}"', allow_blank=False,
+    dv = DataValidation(type="list", formula1=Expr.wrap(ax.units.name).text, allow_blank=False,
                         showErrorMessage=True, errorStyle="stop",
                         errorTitle="unit system fixed",
                         error=f"The numbers of this sheet are in {ax.units.name} units. "
@@ -133,7 +141,7 @@ def write_inputs(ax):
             if choices:
                 if choices not in dvs:
                     dvs[choices] = DataValidation(
-                        type="list", formula1=f"={choices}", allow_blank=optional,
+                        type="list", formula1=Expr(choices).formula, allow_blank=optional,
                         showErrorMessage=True, errorStyle="stop", errorTitle=text[:32],
                         error="Choose one of the list (Tables sheet).")
                     ws.add_data_validation(dvs[choices])
@@ -147,10 +155,11 @@ def write_inputs(ax):
                 group, "external_force" if field.startswith("external ") else field),
                 kind, optional)
             ax.write_label(ws, row, 4, kind)
-            si = put_formula(ax.book, ws.cell(row, 5),
-                             f'=IF(C{row}="","",C{row}*{ax.size(kind)})' if optional
-                             else f"=C{row}*{ax.size(kind)}",
-                             "" if v.value is None else v.value * ax.unit_size(kind))
+            shown = Expr(v.coordinate, value=v.value)
+            si_value = shown * unit_size(ax, kind)
+            if optional:
+                si_value = where(blank(shown), "", si_value)
+            si = put_formula(ax.book, ws.cell(row, 5), si_value.formula, si_value.value)
             si.number_format = display_format(ax.book.cache.get(
                 (ws.title, si.coordinate)))
             si.fill = GREY

@@ -24,7 +24,7 @@ from .book import (GREEN_DXF, RED_DXF, THIN, UNKNOWN, YELLOW, YELLOW_DXF, cell_r
 from .catalogue import (RFQ_SHEET, catalogue_row_formula, rfq_column, rfq_entry,
                         write_rfq_catalogue)
 from .formats import display_format, percent_format
-from .inputs import INPUTS, input_values
+from .inputs import INPUTS, input_values, unit_size
 
 __all__ = ["PURCHASE_FIELDS", "write_purchasing"]
 
@@ -70,9 +70,8 @@ class _Refs:
         return Expr(self.ax.names[key], value=None if v is UNKNOWN else v)
 
     def size(self, kind):
-        """The size of one display unit of ``kind``, from the Tables by the unit system."""
-        return lookup(Expr("unit_sizes"), kind, Expr("unit_kinds"), Expr(self.ax.n("units")),
-                      Expr("unit_systems"), value=self.ax.unit_size(kind))
+        """The size of one display unit of ``kind`` (:func:`leadscrew.excel.inputs.unit_size`)."""
+        return unit_size(self.ax, kind)
 
     def checks_column(self, col, values):
         """Column ``col`` of the Checks sheet's check rows, with its values."""
