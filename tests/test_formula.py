@@ -69,3 +69,237 @@ def test_expressions_compose_without_formula_text():
     assert _sample.excel(a="A", b="B", c="C") == "=" + inner.text
     with pytest.raises(TypeError, match="no parameters"):
         _sample.excel(a="A", b="B", c="C", d="D")
+
+
+# --- texts, comparisons, errors and lookups: each asserts the formula text and the value -----
+
+from leadscrew.formula import (blank, both, choose, count_if, decimal_text, either, find,
+                               iferror, index, is_number, join, left, length, lookup, lower,
+                               mid, not_available, number_of, substitute, sumproduct, trim,
+                               vlookup)
+
+
+def test_join_writes_ampersands_and_joins_the_values_as_excel_writes_numbers():
+    kind, n = Expr("kind", value="ball"), Expr("n", value=3.0)
+    e = join(kind, " screw, ", n, " starts")
+    assert e.text == 'kind&" screw, "&n&" starts"'
+    assert e.value == "ball screw, 3 starts"            # 3, not 3.0
+    # + binds tighter than & in Excel: no brackets; a joined text inside a join: none either
+    e = join("x", n + 1, join(" ", 0.1 + 0.2))
+    assert e.text == '"x"&n+1&" "&0.30000000000000004'
+    assert e.value == "x4 0.3"                         # 15 significant digits, as Excel
+    assert join("say ", 'a "b"').text == '"say "&"a ""b"""'
+    assert join("say ", 'a "b"').value == 'say a "b"'
+
+
+def test_join_refuses_true_and_false_which_excel_writes_as_words():
+    x = Expr("x", value=1.0)
+    with pytest.raises(TypeError, match="TRUE/FALSE"):
+        join("over: ", x > 0)
+    with pytest.raises(TypeError, match="TRUE/FALSE"):
+        join("flag ", True)
+    e = join("over: ", where(x > 0, "yes", "no"))
+    assert (e.text, e.value) == ('"over: "&IF(x>0,"yes","no")', "over: yes")
+
+
+def test_text_comparison_writes_excel_equality_and_ignores_case_like_excel():
+    kind = Expr("screw_kind", value="Ball")
+    assert (kind == "ball").text == 'screw_kind="ball"'
+    assert (kind == "ball").value == 1.0                 # Excel: "Ball"="ball" is TRUE
+    assert (kind != "ball").text == 'screw_kind<>"ball"'
+    assert (kind != "ball").value == 0.0
+    assert (kind == "acme").value == 0.0
+    # a number against a text: never equal, and below any text (Python would raise on <)
+    n = Expr("n", value=5.0)
+    assert (n == "5").value == 0.0
+    assert (n < "a").value == 1.0 and (n > "a").value == 0.0
+    # an array of texts against one text, element by element
+    keys = Expr("keys", value=np.array(["acme", "BALL", "ball"]))
+    assert list((keys == "ball").value) == [0.0, 1.0, 1.0]
+
+
+def test_equality_is_right_or_raises_never_silently_wrong():
+    x = Expr("x", value=1.0)
+    # Excel holds TRUE apart from 1 (=1=TRUE is FALSE): refused, not written with value 1
+    for other in (True, False, np.bool_(True), Expr.wrap(True)):
+        with pytest.raises(TypeError, match="TRUE"):
+            x == other
+    for other in (None, [1, 2], {"a": 1}, object()):
+        with pytest.raises(TypeError, match="cannot hold"):
+            x == other
+    with pytest.raises(TypeError):
+        x in [Expr("y")]                                  # Python's membership: no truth value
+    # arithmetic on a text would join two texts in Python; Excel gives #VALUE!
+    with pytest.raises(TypeError, match="arithmetic"):
+        Expr("k", value="ball") + Expr("j", value="screw")
+
+
+def test_non_finite_numbers_are_refused_wherever_they_would_enter_a_formula():
+    x = Expr("x", value=1.0)
+    for bad in (math.nan, math.inf, -math.inf, np.float64("nan")):
+        with pytest.raises(ValueError, match="cannot hold the number"):
+            Expr.wrap(bad)
+        with pytest.raises(ValueError, match="cannot hold the number"):
+            where(x > 0, bad, 0)
+        with pytest.raises(ValueError, match="cannot hold the number"):
+            join("a", bad)
+        with pytest.raises(ValueError, match="cannot hold the number"):
+            x == bad
+
+
+def test_iferror_takes_the_fallback_only_where_its_value_is_an_error():
+    na = not_available()
+    assert (na.text, math.isnan(na.value)) == ("NA()", True)
+    e = iferror(Expr("r", value=math.nan), "none")
+    assert (e.text, e.value) == ('IFERROR(r,"none")', "none")
+    e = iferror(Expr("r", value=2.5), "none")
+    assert e.value == 2.5
+    hits = Expr("hits", value=0.0)
+    e = iferror(where(hits == 1, Expr("ep", value=3.0), na), "no class")
+    assert (e.text, e.value) == ('IFERROR(IF(hits=1,ep,NA()),"no class")', "no class")
+    # an error inside a text function stays an error, then IFERROR catches it
+    e = iferror(join("row ", index(Expr("t", value=["a"]), Expr("r", value=5.0))), "")
+    assert (e.text, e.value) == ('IFERROR("row "&INDEX(t,r),"")', "")
+
+
+def test_text_functions_write_their_excel_function_and_compute_its_value():
+    s = Expr("sup", value="fixed-supported")
+    dash = find("-", s)
+    assert (dash.text, dash.value) == ('FIND("-",sup)', 6.0)
+    assert (left(s, dash - 1).text, left(s, dash - 1).value) == \
+        ('LEFT(sup,FIND("-",sup)-1)', "fixed")
+    far = mid(s, dash + 1, length(s))
+    assert (far.text, far.value) == ('MID(sup,FIND("-",sup)+1,LEN(sup))', "supported")
+    assert math.isnan(find("/", s).value)                # #VALUE! where it does not occur
+    t = Expr("std", value="  ISO   3408 ")
+    assert (trim(t).text, trim(t).value) == ("TRIM(std)", "ISO 3408")
+    assert (lower(trim(t)).text, lower(trim(t)).value) == ("LOWER(TRIM(std))", "iso 3408")
+    d = Expr("d", value="R25 10\xa0B")
+    key = lower(substitute(substitute(d, " ", ""), "\xa0", ""))
+    assert key.text == 'LOWER(SUBSTITUTE(SUBSTITUTE(d," ",""),"\xa0",""))'
+    assert key.value == "r2510b"
+    angle = decimal_text(Expr("a", value=12.345), 1)
+    assert (angle.text, angle.value) == ('TEXT(a,"0.0")', "12.3")
+    assert (number_of(Expr("q", value="4")).text, number_of(Expr("q", value="4")).value) == \
+        ("VALUE(q)", 4.0)
+    assert math.isnan(number_of(Expr("q", value="four")).value)
+
+
+def test_blank_and_is_number_follow_what_the_cell_holds():
+    assert blank(Expr("g", value="")).value == 1.0        # an empty text is blank in Excel
+    assert blank(Expr("g")).value == 1.0                  # no value: left blank
+    assert blank(Expr("g", value="7")).value == 0.0
+    assert (is_number(Expr("x", value=2.0)).text, is_number(Expr("x", value=2.0)).value) == \
+        ("ISNUMBER(x)", 1.0)
+    for v in ("2", math.nan, None):
+        assert is_number(Expr("x", value=v)).value == 0.0
+
+
+def test_where_takes_the_value_of_the_branch_its_condition_takes():
+    c = Expr("c", value=1.0)
+    e = where(c > 0, Expr("a", value=2.0), Expr("b"))    # b has no value: not needed
+    assert (e.text, e.value) == ("IF(c>0,a,b)", 2.0)
+    assert where(c < 0, Expr("a", value=2.0), Expr("b")).value is None
+    assert where(c < 0, "yes", "no").value == "no"
+    assert math.isnan(where(Expr("e", value=math.nan), 1, 2).value)   # IF(#N/A,..) is #N/A
+
+
+def test_and_or_are_decided_by_one_known_argument():
+    known_true, unknown = Expr("t", value=1.0), Expr("u")
+    assert (either(known_true, unknown).text, either(known_true, unknown).value) == \
+        ("OR(t,u)", 1.0)
+    assert either(Expr("f", value=0.0), unknown).value is None
+    assert both(Expr("f", value=0.0), unknown).value == 0.0
+    assert both(known_true, Expr("t2", value=2.0)).value == 1.0
+
+
+def test_lookups_write_exact_matches_and_find_their_values():
+    aliases = Expr("tab_alias", value=[("iso", "ISO 3408"), ("jis", "JIS B1192")])
+    e = vlookup(Expr("s", value="JIS"), aliases, 2)
+    assert (e.text, e.value) == ("VLOOKUP(s,tab_alias,2,FALSE)", "JIS B1192")
+    assert math.isnan(vlookup(Expr("s", value="din"), aliases, 2).value)     # #N/A
+    names = Expr("names", value=["buckling", "speed"])
+    keys = Expr("keys", value=["buckle", "whirl"])
+    e = lookup(names, Expr("gov", value="WHIRL"), keys)
+    assert (e.text, e.value) == ("INDEX(names,MATCH(gov,keys,0))", "speed")
+    assert math.isnan(lookup(names, "stiffness", keys).value)
+    # a two-way lookup keeps the value it is given
+    assert lookup(Expr("t"), "a", Expr("k"), "b", Expr("c"), value=7.0).value == 7.0
+    e = index(names, Expr("r", value=2.0))
+    assert (e.text, e.value) == ("INDEX(names,r)", "speed")
+    e = choose(Expr("i", value=2.0), "a", "b", "c")
+    assert (e.text, e.value) == ('CHOOSE(i,"a","b","c")', "b")
+    results = Expr("G5:G9", value=["pass", "FAIL", "info", "fail", "pass"])
+    e = count_if(results, "FAIL")
+    assert (e.text, e.value) == ('COUNTIF(G5:G9,"FAIL")', 2.0)
+    with pytest.raises(ValueError, match="equal cells"):
+        count_if(results, ">0")
+
+
+def test_sumproduct_of_one_array_multiplies_its_true_and_false():
+    keys = Expr("tab_key", value=np.array(["r25", "tr8"]))
+    rows = Expr("tab_row", value=np.array([1.0, 2.0]))
+    e = sumproduct((keys == Expr("k", value="TR8")) * rows)
+    assert e.text == "SUMPRODUCT((tab_key=k)*tab_row)"
+    assert e.value == 2.0
+    assert sumproduct(rows, rows).value == 5.0
+    assert float(sumproduct(np.array([1.0, 2.0]), np.array([3.0, 4.0]))) == 11.0
+
+
+def test_a_formula_is_its_text_after_an_equals_sign():
+    assert (Expr("a", value=2.0) * 3).formula == "=a*3"
+
+
+# --- no formula text by hand: the Excel modules build every formula with the algebra ---------
+
+import ast                                   # noqa: E402
+import pathlib                               # noqa: E402
+import re                                    # noqa: E402
+
+_LIB = pathlib.Path(__file__).resolve().parent.parent / "lib" / "leadscrew"
+#: a string constant that looks like formula text: a leading '=', an Excel function call,
+#: a text joined with &, a blank test
+_FORMULA_TEXT = re.compile(r'^=|\b[A-Z][A-Z0-9.]*[A-Z]\(|"&|&"|=""|<>""')
+#: modules that still write formula text by hand, owned by other work in progress (the
+#: calculation sheets being merged, the Checks, the charts, the cell writers): tighten this
+#: list as each is rewritten with leadscrew.formula
+_KNOWN_HAND_WRITTEN = {"excel/calculation.py", "excel/checks.py", "excel/charts.py",
+                       "excel/book.py"}
+
+
+def _formula_strings(path):
+    """(line, text) of the string constants of a module that look like formula text,
+    docstrings left out."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    docs = {id(node.body[0].value) for node in ast.walk(tree)
+            if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef))
+            and node.body and isinstance(node.body[0], ast.Expr)
+            and isinstance(node.body[0].value, ast.Constant)}
+    return [(node.lineno, node.value) for node in ast.walk(tree)
+            if isinstance(node, ast.Constant) and isinstance(node.value, str)
+            and id(node) not in docs and _FORMULA_TEXT.search(node.value)]
+
+
+def test_the_finder_of_formula_text_finds_it():
+    import tempfile
+    with tempfile.TemporaryDirectory() as tmp:
+        p = pathlib.Path(tmp) / "m.py"
+        p.write_text('"""IF() in a docstring is fine."""\nx = 1\n'
+                     "a = f'=IF({x}=\"\",0,1)'\nb = '\"thread nut, \"&'\nc = 'TRIM('\n"
+                     "d = 'plain text (see Checks)'\n")
+        assert sorted(line for line, _ in _formula_strings(p)) == [3, 3, 4, 5]
+
+
+def test_no_module_writes_formula_text_by_hand():
+    modules = sorted(_LIB.glob("excel/*.py")) + [_LIB / "cells.py"]
+    found = {}
+    for path in modules:
+        rel = path.relative_to(_LIB).as_posix()
+        if rel in _KNOWN_HAND_WRITTEN:
+            continue
+        hits = _formula_strings(path)
+        if hits:
+            found[rel] = hits
+    assert not found, f"formula text written by hand (use leadscrew.formula): {found}"
+    assert {"excel/purchasing.py", "excel/inputs.py", "excel/catalogue.py", "cells.py"} <= \
+        {p.relative_to(_LIB).as_posix() for p in modules}
