@@ -168,8 +168,8 @@ class Cells:
         return self.groups[group] is not None
 
     def flag(self, name):
-        e = Expr(self.axis.i(name), value="yes" if self.static(name) else "no") == "yes"
-        return e
+        """A yes/no input as a condition: ``name="yes"``."""
+        return Expr(self.axis.i(name), value="yes" if self.static(name) else "no") == "yes"
 
     def value(self, name):
         group, field = name.split(".")
@@ -222,7 +222,7 @@ class Cells:
     def _friction(self):
         """A ball screw's friction: given, or the default."""
         f = self._input("screw.friction")
-        return where(f == "", BALL_FRICTION, f)
+        return where(blank(f), BALL_FRICTION, f)
 
     def _half_cos(self):
         return where(self._kind_is("acme"), np.cos(ACME_HALF_ANGLE),
