@@ -127,6 +127,13 @@ def test_equality_is_right_or_raises_never_silently_wrong():
     for other in (None, [1, 2], {"a": 1}, object()):
         with pytest.raises(TypeError, match="cannot hold"):
             x == other
+    with pytest.raises(TypeError, match="TRUE"):
+        x < True                                          # Excel: 1<TRUE is TRUE
+    # a comparison of a comparison: Excel reads a>0=b as (a>0)=b, and TRUE is not 1
+    with pytest.raises(TypeError, match="another comparison"):
+        (x > 0) == 1
+    with pytest.raises(TypeError, match="another comparison"):
+        (x > 0) != (x < 2)
     with pytest.raises(TypeError):
         x in [Expr("y")]                                  # Python's membership: no truth value
     # arithmetic on a text would join two texts in Python; Excel gives #VALUE!

@@ -24,11 +24,12 @@ import operator
 
 import numpy as np
 
-__all__ = ["Expr", "formula", "pi", "sqrt", "minimum", "maximum", "where", "both", "absolute", "sin",
-           "cos", "either", "lookup", "blank", "given", "range_abs", "total", "sumproduct",
-           "peak_abs", "largest", "smallest", "round_to", "excel_number", "excel_text", "join",
-           "iferror", "trim", "lower", "is_number", "index", "vlookup", "count_if", "left",
-           "mid", "find", "length", "substitute", "decimal_text", "number_of", "not_available", "choose"]
+__all__ = ["Expr", "formula", "pi", "sqrt", "minimum", "maximum", "where", "both", "absolute",
+           "sin", "cos", "either", "lookup", "blank", "given", "range_abs", "total",
+           "sumproduct", "peak_abs", "largest", "smallest", "round_to", "excel_number",
+           "excel_text", "join", "iferror", "trim", "lower", "is_number", "index", "vlookup",
+           "count_if", "left", "mid", "find", "length", "substitute", "decimal_text",
+           "number_of", "not_available", "choose"]
 
 # precedence of Excel operators, low to high (& joins texts below + and -)
 _CMP, _CAT, _ADD, _MUL, _NEG, _POW, _ATOM = 1, 2, 3, 4, 5, 6, 7
@@ -110,6 +111,8 @@ class Expr:
 
     def _bin(self, op, other, prec, swap=False):
         a, b = (Expr.wrap(other), self) if swap else (self, Expr.wrap(other))
+        if prec == _CMP:
+            _comparable(a, op, b)
         left = a.text if a.prec >= prec and not (prec == _POW and a.prec == _POW) else f"({a.text})"
         # the right side needs brackets at equal precedence for - / ^ (left-associative in Excel)
         strict = op in ("-", "/", "^")
@@ -121,15 +124,6 @@ class Expr:
             else:
                 value = _OPS[op](_number(a.value, op), _number(b.value, op))
         return Expr(f"{left}{op}{right}", prec, value)
-
-    def _equality(self, op, other):
-        """``=`` or ``<>`` in Excel. A comparison with TRUE/FALSE is refused: Excel holds
-        TRUE apart from 1 (``1=TRUE`` is FALSE) while a value here is 1.0 for both."""
-        if isinstance(other, (bool, np.bool_)) or (isinstance(other, Expr)
-                                                   and other.text in ("TRUE", "FALSE")):
-            raise TypeError(f"{self.text}{op}{other!r}: Excel does not equate TRUE with 1; "
-                            "use the condition itself (or where(cond, 1, 0))")
-        return self._bin(op, other, _CMP)
 
     def __add__(self, o): return self._bin("+", o, _ADD)
     def __radd__(self, o): return self._bin("+", o, _ADD, swap=True)
@@ -147,8 +141,8 @@ class Expr:
     def __ge__(self, o): return self._bin(">=", o, _CMP)
     # == and != write Excel's = and <> (a kernel's comparison, not Python identity); texts
     # compare without regard to case, as in Excel
-    def __eq__(self, o): return self._equality("=", o)
-    def __ne__(self, o): return self._equality("<>", o)
+    def __eq__(self, o): return self._bin("=", o, _CMP)
+    def __ne__(self, o): return self._bin("<>", o, _CMP)
     __hash__ = None
 
     def __neg__(self):
@@ -166,6 +160,17 @@ class Expr:
 _OPS = {"+": operator.add, "-": operator.sub, "*": operator.mul, "/": operator.truediv,
         "^": operator.pow, "<": operator.lt, "<=": operator.le, ">": operator.gt,
         ">=": operator.ge, "=": operator.eq, "<>": operator.ne}
+
+
+def _comparable(a, op, b):
+    """Refuse (TypeError) a comparison that would not be right in Excel: one of TRUE/FALSE or
+    of another comparison. Excel holds TRUE apart from 1 (``1=TRUE`` is FALSE, ``1<TRUE`` is
+    TRUE) while a value here is 1.0 for both, and it would read ``a>0=b`` as ``(a>0)=b``."""
+    for x in (a, b):
+        if x.prec == _CMP or x.text in ("TRUE", "FALSE"):
+            raise TypeError(f"{a.text}{op}{b.text}: a comparison with TRUE/FALSE or another "
+                            "comparison is not what Excel computes; use the condition itself, "
+                            "both(), either() or where(cond, 1, 0)")
 
 
 def _is_text(v):
