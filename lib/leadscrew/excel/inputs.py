@@ -8,17 +8,17 @@ from openpyxl.styles import Alignment, Font
 from openpyxl.worksheet.datavalidation import DataValidation
 
 from .. import schema
-from ..formula import Expr, blank, excel_number, lookup, where
+from ..formula import Expr, blank, excel_number, join, lookup, where
 from ..motion import PHASE_NAMES
 from ..schema import field_of as schema_field
 from ..supports import end_supports
 from ..units import UNIT_SYSTEMS, deg
-from .book import (EXTRA_KINDS, GREY, THIN, YELLOW, cell_ref, put_formula, put_text,
+from .book import (EXTRA_KINDS, GREY, THIN, UNKNOWN, YELLOW, cell_ref, put_formula, put_text,
                    write_header, write_title)
 from .formats import display_format, input_format
 
 __all__ = ["INPUTS", "GROUP_PREFIX", "input_name", "input_values", "snap", "write_inputs",
-           "unit_size"]
+           "unit_size", "unit_label", "put_expr"]
 
 
 def _inputs():
@@ -84,11 +84,24 @@ def snap(x):
     return float(f"{x:.15g}") if math.isfinite(x) else x
 
 
+def put_expr(book, cell, e):
+    """Write the formula of the expression ``e`` into ``cell`` with its value (none stored
+    where the expression has none: a spreadsheet computes it on load)."""
+    return put_formula(book, cell, e.formula, UNKNOWN if e.value is None else e.value)
+
+
 def unit_size(ax, kind):
     """The size of one display unit of ``kind`` in the axis' unit system, looked up on the
     Tables sheet (an expression with its value)."""
     return lookup(Expr("unit_sizes"), kind, Expr("unit_kinds"), Expr(ax.n("units")),
                   Expr("unit_systems"), value=ax.unit_size(kind))
+
+
+def unit_label(ax, kind):
+    """The label of the display unit of ``kind`` in the axis' unit system, looked up on the
+    Tables sheet as a text (an expression with its value)."""
+    return join("", lookup(Expr("unit_labels"), kind, Expr("unit_kinds"), Expr(ax.n("units")),
+                           Expr("unit_systems"), value=ax.unit_label(kind)))
 
 
 def write_inputs(ax):
@@ -154,12 +167,13 @@ def write_inputs(ax):
             validate_number(ax, ws, v, schema_field(
                 group, "external_force" if field.startswith("external ") else field),
                 kind, optional)
-            ax.write_label(ws, row, 4, kind)
+            label = unit_label(ax, kind)
+            put_expr(ax.book, ws.cell(row, 4), label)
             shown = Expr(v.coordinate, value=v.value)
             si_value = shown * unit_size(ax, kind)
             if optional:
                 si_value = where(blank(shown), "", si_value)
-            si = put_formula(ax.book, ws.cell(row, 5), si_value.formula, si_value.value)
+            si = put_expr(ax.book, ws.cell(row, 5), si_value)
             si.number_format = display_format(ax.book.cache.get(
                 (ws.title, si.coordinate)))
             si.fill = GREY

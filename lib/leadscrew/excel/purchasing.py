@@ -20,11 +20,11 @@ from ..formula import (Expr, absolute, blank, both, count_if, decimal_text, eith
 from ..life import rating_on_revolutions
 from ..units import deg
 from .book import (GREEN_DXF, RED_DXF, THIN, UNKNOWN, YELLOW, YELLOW_DXF, cell_ref,
-                   put_formula, put_text, write_header)
+                   put_text, write_header)
 from .catalogue import (RFQ_SHEET, catalogue_row_formula, rfq_column, rfq_entry,
                         write_rfq_catalogue)
 from .formats import display_format, percent_format
-from .inputs import INPUTS, input_values, unit_size
+from .inputs import INPUTS, input_values, put_expr, unit_label, unit_size
 
 __all__ = ["PURCHASE_FIELDS", "write_purchasing"]
 
@@ -457,7 +457,7 @@ def write_purchasing(book, axes, meta):
         put_text(cat.cell(r, 13), ax.title)
         found = catalogue_row_formula(book, Expr(ax.i("screw.designation"),
                                                  value=ax.screw.designation))
-        _put(book, cat.cell(r, 14), found)
+        put_expr(book, cat.cell(r, 14), found)
         book.name(ax.n("rfq_catalogue_row"), cell_ref(cat.title, "N", r))
         rows.append(Expr(ax.n("rfq_catalogue_row"), value=found.value))
 
@@ -468,18 +468,18 @@ def write_purchasing(book, axes, meta):
     put_text(ws["A1"], "Request for quotation: lead screws" if all(not a.ball for a in axes)
              else "Request for quotation: ball screws" if all(a.ball for a in axes)
              else "Request for quotation: screws").font = Font(bold=True, size=14)
-    _put(book, ws["A2"], join("case ", meta_of("name"), ", revision ", meta_of("revision"),
+    put_expr(book, ws["A2"], join("case ", meta_of("name"), ", revision ", meta_of("revision"),
                               ", date ", meta_of("date")))
     ws["A2"].font = Font(italic=True, color="555555")
     ws.merge_cells(f"A2:{last_col}2")
     if meta.get("notes"):
         ws.merge_cells(f"A3:{last_col}3")
-        _put(book, ws["A3"], meta_of("notes"))
+        put_expr(book, ws["A3"], meta_of("notes"))
         ws["A3"].alignment = Alignment(wrap_text=True, vertical="top")
         ws.row_dimensions[3].height = 15 * max(1, min(4, len(str(meta["notes"])) //
                                                       (36 + 30 * nax) + 1))
     # the verdict of the whole request
-    _put(book, ws["A4"], _verdict(axes))
+    put_expr(book, ws["A4"], _verdict(axes))
     ws["A4"].font = Font(bold=True, size=12)
     ws.merge_cells(f"A4:{last_col}4")
     ws.row_dimensions[4].height = 20
@@ -514,7 +514,7 @@ def write_purchasing(book, axes, meta):
         item.alignment = Alignment(vertical="top", wrap_text=True)
         u = ws.cell(r, 2)
         if kind and kind not in ("%", "#"):
-            put_formula(book, u, axes[0].label(kind), axes[0].unit_label(kind))
+            put_expr(book, u, unit_label(axes[0], kind))
         u.alignment = Alignment(vertical="top")
         lines = 2 if ask else 1
         wide = fld in _RFQ_WIDE
@@ -524,7 +524,7 @@ def write_purchasing(book, axes, meta):
             if wide and j > 0:
                 continue
             if how == "f":
-                _put(book, c, val)
+                put_expr(book, c, val)
             elif how == "num":
                 c.value = val
             else:
@@ -571,11 +571,6 @@ def write_purchasing(book, axes, meta):
     ws.freeze_panes = "C6"
     ws.print_area = f"A1:{last_col}{r}"
     ws.print_title_rows = "5:5"
-
-
-def _put(book, cell, e):
-    """Write the formula ``e`` into ``cell`` with its value."""
-    return put_formula(book, cell, e.formula, e.value)
 
 
 def _verdict(axes):
