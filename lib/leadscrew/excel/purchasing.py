@@ -81,8 +81,8 @@ class _Refs:
 
 
 def _formula(e, fmt=None):
-    """A Purchasing field of the formula ``e``: ('f', e, number format, e's value)."""
-    return ("f", e, fmt, e.value)
+    """A Purchasing field of the formula ``e``: ('f', e, number format)."""
+    return ("f", e, fmt)
 
 
 def _number_format(value):
@@ -253,9 +253,9 @@ def _optional(cells, key, kind, absent):
 
 
 def _purchase_values(ax, meta, row):
-    """{field: (how, value, number format or None, stored value)} of one axis: ``how`` is 'f'
-    (a formula, an :class:`Expr`; the stored value is its value), 'buyer' (a blank for the
-    buyer), 'na' (does not apply to this screw) or 'num'. ``row`` is the axis' catalogue row
+    """{field: (how, value, number format or None)} of one axis: ``how`` is 'f' (a formula,
+    an :class:`Expr`, stored with its value), 'buyer' (a blank for the buyer), 'na' (does not
+    apply to this screw) or 'num'. ``row`` is the axis' catalogue row
     (an expression); ``meta`` the case's fields (its quantity)."""
     cells = _Refs(ax)
     I, Q, size = cells.input, cells.quantity, cells.size
@@ -269,7 +269,7 @@ def _purchase_values(ax, meta, row):
         return _formula(e, _number_format(e.value) or "#,##0.00")
 
     def q(key, kind):
-        return ("na", "n/a", None, None) if key not in names else disp(Q(key), kind)
+        return ("na", "n/a", None) if key not in names else disp(Q(key), kind)
 
     def inp(key, kind):
         return disp(I(key), kind, optional=_INPUT_ROWS[key][1])
@@ -278,8 +278,8 @@ def _purchase_values(ax, meta, row):
         return rfq_entry(book, row, name)
 
     ball = ax.ball
-    na = ("na", "n/a", None, None)
-    buyer = ("buyer", "", None, None)
+    na = ("na", "n/a", None)
+    buyer = ("buyer", "", None)
     kind = I("screw.kind")
     out = _status(ax, cells)
     # the screw
@@ -308,7 +308,7 @@ def _purchase_values(ax, meta, row):
                 rating=Q("required_dynamic_rating"), lead=Q("rating_basis_travel"),
                 basis_travel=I("screw.lead")), "force")
         else:
-            out["required Ca"] = ("na", "no life required", None, None)
+            out["required Ca"] = ("na", "no life required", None)
         out["required C0a"] = q("required_static_rating", "force")
         out["nut load rating"] = na
         ca, c0a = I("screw.dynamic_rating"), I("screw.static_rating")
@@ -405,13 +405,13 @@ def _purchase_values(ax, meta, row):
                                         "needed: the load back-drives the screw")))
     out["holding torque"] = q("holding_torque", "torque")
     if out["holding torque"][0] == "na":
-        out["holding torque"] = ("na", "n/a (horizontal at export)", None, None)
+        out["holding torque"] = ("na", "n/a (horizontal at export)", None)
     out["lubricant"] = buyer
     out["relubrication interval"] = buyer
     # commercial
     qty = meta.get("quantity", 1)
     if isinstance(qty, dict):
-        out["quantity per machine"] = ("num", qty.get(ax.title, 1), "0", None)
+        out["quantity per machine"] = ("num", qty.get(ax.title, 1), "0")
     else:
         out["quantity per machine"] = _formula(iferror(number_of(
             _case_text(meta, "quantity")), 1), "0")
@@ -519,7 +519,7 @@ def write_purchasing(book, axes, meta):
         lines = 2 if ask else 1
         wide = fld in _RFQ_WIDE
         for j, v in enumerate(values):
-            how, val, fmt, stored = v.get(fld, ("na", "n/a", None, None))
+            how, val, fmt = v.get(fld, ("na", "n/a", None))
             c = ws.cell(r, 3 + j)
             if wide and j > 0:
                 continue
