@@ -15,6 +15,13 @@ the workbook's live formulas cannot drift from the library.
     '=K*Fc*d^4/L^2'
     >>> sqrt(Expr("x") + 1).text
     'SQRT(x+1)'
+
+The sheets that are no sizing kernel (the Purchasing and Inputs sheets) write their formulas
+with the same algebra: texts joined (:func:`join`) and compared (``==`` as Excel compares,
+case ignored), ``IF``/``IFERROR``, text functions and lookups, each computing its value as
+the spreadsheet would, so that no formula text is written by hand and each cell stores the
+value of its own formula. An Excel error has the value NaN; a number that is not finite, a
+comparison Excel would not compute alike and arithmetic on a text are refused.
 """
 
 import functools
@@ -226,6 +233,7 @@ def sqrt(x):
 
 
 def absolute(x):
+    """Magnitude: ``np.abs`` on numbers, ``ABS()`` on expressions."""
     return _call("ABS", x, fn=np.abs) if _is_expr(x) else np.abs(x)
 
 
