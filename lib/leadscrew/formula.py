@@ -20,7 +20,7 @@ The sheets that are no sizing kernel (the Purchasing and Inputs sheets) write th
 with the same algebra: texts joined (:func:`join`) and compared (``==`` as Excel compares,
 case ignored), ``IF``/``IFERROR``, text functions and lookups, each computing its value as
 the spreadsheet would, so that no formula text is written by hand and each cell stores the
-value of its own formula. An Excel error has the value NaN; a number that is not finite, a
+value of its own formula. An Excel error has the value NaN; a constant that is not finite, a
 comparison Excel would not compute alike and arithmetic on a text are refused.
 """
 
