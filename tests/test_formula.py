@@ -209,6 +209,7 @@ def test_where_takes_the_value_of_the_branch_its_condition_takes():
     assert where(c < 0, Expr("a", value=2.0), Expr("b")).value is None
     assert where(c < 0, "yes", "no").value == "no"
     assert math.isnan(where(Expr("e", value=math.nan), 1, 2).value)   # IF(#N/A,..) is #N/A
+    assert math.isnan(where(Expr("k", value="ball"), 1, 2).value)     # IF("ball",..): #VALUE!
 
 
 def test_and_or_are_decided_by_one_known_argument():

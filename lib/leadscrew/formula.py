@@ -399,8 +399,8 @@ def either(a, b):
 
 def where(cond, a, b):
     """``a`` where ``cond`` holds, else ``b``: ``IF()`` in Excel. Its value is the value of
-    the branch the condition's value takes (the other branch may have none); an error in the
-    condition is an error."""
+    the branch the condition's value takes (the other branch may have none); an error or a
+    text as the condition is an error."""
     if not _is_expr(cond, a, b):
         return np.where(cond, a, b)
     e = _call("IF", cond, a, b)
@@ -410,8 +410,10 @@ def where(cond, a, b):
     if np.ndim(cond.value):
         if a.value is not None and b.value is not None:
             e.value = _plain(np.where(cond.value, a.value, b.value))
+    elif _is_error(cond.value) or _is_text(cond.value):     # #N/A, or #VALUE! for a text
+        e.value = math.nan
     else:
-        e.value = math.nan if _is_error(cond.value) else (a if cond.value else b).value
+        e.value = (a if cond.value else b).value
     return e
 
 
