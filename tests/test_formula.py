@@ -311,3 +311,93 @@ def test_no_module_writes_formula_text_by_hand():
     assert not found, f"formula text written by hand (use leadscrew.formula): {found}"
     assert {"excel/purchasing.py", "excel/inputs.py", "excel/catalogue.py", "cells.py"} <= \
         {p.relative_to(_LIB).as_posix() for p in modules}
+
+
+# --- the Purchasing sheet of designs the example cases do not have ---------------------------
+
+def _unusual_purchase(tmp_path):
+    """Two workbooks the example cases do not give: a screw in no catalogue with its standard
+    spelt otherwise, inclined, no life required, three per machine; a catalogued screw whose
+    Inputs' Ca is not the catalogue's, with a JIS class, in inch units."""
+    from dataclasses import replace
+    from leadscrew.cases import load_case
+    from leadscrew.data import data_dir
+    from leadscrew.export import export_axes
+
+    def one(name, **changes):
+        (key, a), = load_case(pathlib.Path(data_dir()) / "cases" / f"{name}.toml").axes.items()
+        parts = dict(axis=a.axis, profile=a.profile, screw=a.screw, installation=a.installation,
+                     motor=a.motor, requirements=a.requirements)
+        for group, fields in changes.items():
+            parts[group] = replace(parts[group], **fields)
+        return {key: tuple(parts.values())}, parts
+    axes, odd = one("vertical_axis", axis=dict(orientation="inclined", incline=30.0),
+                    screw=dict(designation="ACME-BRAND X1", accuracy_standard="din 69051",
+                               accuracy_grade="5"),
+                    requirements=dict(life_hours=None, accuracy=None, backlash=20e-6))
+    first = export_axes(tmp_path / "odd.xlsx", axes, dict(
+        name="odd", revision=2, date="2026-02-01", units="metric", quantity=3))
+    axes, differs = one("thk_transfer", screw=dict(dynamic_rating=5000.0, accuracy_grade="C5"))
+    second = export_axes(tmp_path / "differs.xlsx", axes, dict(
+        name="differs", revision="B", date="2026-02-02", units="inch"))
+    return (first, odd), (second, differs)
+
+
+def test_the_purchasing_values_of_unusual_designs_come_from_their_formulas(tmp_path):
+    from openpyxl import load_workbook
+    from leadscrew.accuracy import lead_deviation
+    from leadscrew.units import unit_system
+    from test_export import purchase_list
+    (first, odd), (second, differs) = _unusual_purchase(tmp_path)
+    wb = load_workbook(first, data_only=True)
+    got = purchase_list(wb["Purchasing"])
+    assert wb["Purchasing"]["A2"].value == "case odd, revision 2, date 2026-02-01"
+    assert got["orientation"] == ["inclined 30.0°"]
+    rows = {str(c.value).split("\n")[0]: c.row for c in wb["Purchasing"]["A"] if c.value}
+    for field in ("maker", "nominal size (catalogue)"):                 # '' (read as None)
+        assert wb["Purchasing"].cell(rows[field], 3).value in ("", None)
+    assert got["catalogue entry"] == [
+        "not in the catalogues: the supplier to confirm Ca and C0a"]
+    assert got["accuracy class"] == ["din 69051 class 5"]      # as typed; looked up as ISO 3408
+    stroke = odd["profile"].stroke
+    assert got["ep over the stroke"] == pytest.approx(
+        [lead_deviation(stroke, "5", "ISO 3408") * 1e6], rel=1e-12)
+    assert got["required life"] == ["not specified"]
+    assert got["required positioning accuracy"] == ["not required"]
+    assert got["allowed backlash"] == pytest.approx([20.0])
+    assert got["quantity per machine"] == [3]
+    wb = load_workbook(second, data_only=True)
+    got = purchase_list(wb["Purchasing"])
+    assert got["catalogue entry"] == [
+        "the Inputs differ from the catalogue (Ca 5400 N, C0a 13600 N): check"]
+    assert got["accuracy class"] == ["class C5"]                # no standard: by grade alone
+    inch = unit_system("inch").size("small_length")
+    assert got["ep over the stroke"] == pytest.approx(
+        [lead_deviation(differs["profile"].stroke, "C5") / inch], rel=1e-12)
+
+
+@pytest.mark.slow
+def test_the_purchasing_values_of_unusual_designs_are_what_both_engines_compute(tmp_path):
+    """The stored value of every formula of the Purchasing, Inputs and RFQ catalogue sheets
+    is what LibreOffice and Gnumeric compute from it."""
+    from openpyxl import load_workbook
+    from test_export import recalc, recalc_gnumeric
+    for path, _ in _unusual_purchase(tmp_path):
+        formulas, stored = load_workbook(path), load_workbook(path, data_only=True)
+        for engine, book in (("libreoffice", recalc(tmp_path, path)[0]),
+                             ("gnumeric", recalc_gnumeric(tmp_path, path))):
+            computed = load_workbook(book, data_only=True)
+            for sheet in ("Purchasing", "Inputs", "RFQ catalogue"):
+                for row in formulas[sheet].iter_rows():
+                    for cell in row:
+                        if not (isinstance(cell.value, str) and cell.value.startswith("=")):
+                            continue
+                        want = stored[sheet][cell.coordinate].value
+                        got = computed[sheet][cell.coordinate].value
+                        where_ = (engine, str(path), sheet, cell.coordinate, cell.value)
+                        if isinstance(want, float):
+                            assert got == pytest.approx(want, rel=1e-9), where_
+                        elif want in ("", None):                 # an empty text reads None
+                            assert got in ("", None), where_
+                        else:
+                            assert got == want, where_
