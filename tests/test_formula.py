@@ -268,11 +268,15 @@ _LIB = pathlib.Path(__file__).resolve().parent.parent / "lib" / "leadscrew"
 #: a string constant that looks like formula text: a leading '=', an Excel function call,
 #: a text joined with &, a blank test
 _FORMULA_TEXT = re.compile(r'^=|\b[A-Z][A-Z0-9.]*[A-Z]\(|"&|&"|=""|<>""')
-#: modules that still write formula text by hand, owned by other work in progress (the
-#: calculation sheets being merged, the Checks, the charts, the cell writers): tighten this
-#: list as each is rewritten with leadscrew.formula
-_KNOWN_HAND_WRITTEN = {"excel/calculation.py", "excel/checks.py", "excel/charts.py",
-                       "excel/book.py"}
+#: modules owned by other work in progress, left out for now: tighten this list as each is
+#: rewritten with leadscrew.formula
+_KNOWN_HAND_WRITTEN = {
+    "excel/calculation.py",    # the unit size and label lookups, the display and incline cells
+    "excel/checks.py",         # value/limit in display units, pass/FAIL, governing, passed
+    "excel/charts.py",         # the chart data cells ("=" + text)
+    "excel/book.py",           # put_text's check of a leading "=" (no formula written)
+    "excel/printing.py",       # none today; being reworked with the calculation sheets
+}
 
 
 def _formula_strings(path):
