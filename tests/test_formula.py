@@ -75,8 +75,8 @@ def test_expressions_compose_without_formula_text():
 
 from leadscrew.formula import (blank, both, choose, count_if, decimal_text, either, find,
                                iferror, index, is_number, join, left, length, lookup, lower,
-                               mid, not_available, number_of, substitute, sumproduct, trim,
-                               vlookup)
+                               mid, not_available, number_of, substitute, sumproduct,
+                               text_part, trim, vlookup)
 
 
 def test_join_writes_ampersands_and_joins_the_values_as_excel_writes_numbers():
@@ -185,6 +185,9 @@ def test_text_functions_write_their_excel_function_and_compute_its_value():
     key = lower(substitute(substitute(d, " ", ""), "\xa0", ""))
     assert key.text == 'LOWER(SUBSTITUTE(SUBSTITUTE(d," ",""),"\xa0",""))'
     assert key.value == "r2510b"
+    assert (text_part(Expr("r", value="B")).text, text_part(Expr("r", value="B")).value) == \
+        ("T(r)", "B")
+    assert text_part(Expr("r", value=2.0)).value == ""
     angle = decimal_text(Expr("a", value=12.345), 1)
     assert (angle.text, angle.value) == ('TEXT(a,"0.0")', "12.3")
     assert (number_of(Expr("q", value="4")).text, number_of(Expr("q", value="4")).value) == \
@@ -322,7 +325,8 @@ def test_no_module_writes_formula_text_by_hand():
 def _unusual_purchase(tmp_path):
     """Two workbooks the example cases do not give: a screw in no catalogue with its standard
     spelt otherwise, inclined, no life required, three per machine; a catalogued screw whose
-    Inputs' Ca is not the catalogue's, with a JIS class, in inch units."""
+    Inputs' Ca is not the catalogue's, with a JIS class, in inch units, the case with no
+    revision and no date."""
     from dataclasses import replace
     from leadscrew.cases import load_case
     from leadscrew.data import data_dir
@@ -342,8 +346,7 @@ def _unusual_purchase(tmp_path):
     first = export_axes(tmp_path / "odd.xlsx", axes, dict(
         name="odd", revision=2, date="2026-02-01", units="metric", quantity=3))
     axes, differs = one("thk_transfer", screw=dict(dynamic_rating=5000.0, accuracy_grade="C5"))
-    second = export_axes(tmp_path / "differs.xlsx", axes, dict(
-        name="differs", revision="B", date="2026-02-02", units="inch"))
+    second = export_axes(tmp_path / "differs.xlsx", axes, dict(name="differs", units="inch"))
     return (first, odd), (second, differs)
 
 
@@ -372,6 +375,7 @@ def test_the_purchasing_values_of_unusual_designs_come_from_their_formulas(tmp_p
     assert got["quantity per machine"] == [3]
     wb = load_workbook(second, data_only=True)
     got = purchase_list(wb["Purchasing"])
+    assert wb["Purchasing"]["A2"].value == "case differs, revision , date "
     assert got["catalogue entry"] == [
         "the Inputs differ from the catalogue (Ca 5400 N, C0a 13600 N): check"]
     assert got["accuracy class"] == ["class C5"]                # no standard: by grade alone

@@ -34,7 +34,7 @@ import numpy as np
 __all__ = ["Expr", "formula", "pi", "sqrt", "minimum", "maximum", "where", "both", "absolute",
            "sin", "cos", "either", "lookup", "blank", "given", "range_abs", "total",
            "sumproduct", "peak_abs", "largest", "smallest", "round_to", "excel_number",
-           "excel_text", "join", "iferror", "trim", "lower", "is_number", "index", "vlookup",
+           "excel_text", "join", "iferror", "text_part", "trim", "lower", "is_number", "index", "vlookup",
            "count_if", "left", "mid", "find", "length", "substitute", "decimal_text",
            "number_of", "not_available", "choose"]
 
@@ -493,6 +493,12 @@ def iferror(x, fallback):
     x, fallback = Expr.wrap(x), Expr.wrap(fallback)
     e.value = fallback.value if _is_error(x.value) else x.value
     return e
+
+
+def text_part(x):
+    """The text a value is, '' where it is a number or a blank: ``T()`` in Excel (a blank
+    cell looked up reads '' in every spreadsheet, where ``""&x`` gives "0" in Gnumeric)."""
+    return _call_or_error("T", lambda v: v if isinstance(v, str) else "", x)
 
 
 def trim(x):

@@ -16,7 +16,7 @@ from ..accuracy import class_deviation, class_hits, in_band
 from ..cells import accuracy_columns, accuracy_rows, standard_used
 from ..formula import (Expr, absolute, blank, both, count_if, decimal_text, either, find,
                        iferror, index, join, left, length, lookup, mid, number_of, pi,
-                       smallest, sumproduct, total, trim, vlookup, where)
+                       smallest, sumproduct, text_part, total, trim, vlookup, where)
 from ..life import rating_on_revolutions
 from ..units import deg
 from .book import (GREEN_DXF, RED_DXF, THIN, UNKNOWN, YELLOW, YELLOW_DXF, cell_ref,
@@ -414,7 +414,7 @@ def _purchase_values(ax, meta, row):
         out["quantity per machine"] = ("num", qty.get(ax.title, 1), "0")
     else:
         out["quantity per machine"] = _formula(iferror(number_of(
-            _case_text(meta, "quantity")), 1), "0")
+            join("", _case_field(meta, "quantity"))), 1), "0")
     for fld in ("spares", "required date") + _RFQ_WIDE:
         out[fld] = buyer
     return out
@@ -436,9 +436,9 @@ def _case_meta(meta):
     return Expr("case_meta", value=rows)
 
 
-def _case_text(meta, key):
-    """A field of the case block as a text (#N/A where the block has no such field)."""
-    return join("", vlookup(key, _case_meta(meta), 2))
+def _case_field(meta, key):
+    """A field of the case block (#N/A where the block has no such field)."""
+    return vlookup(key, _case_meta(meta), 2)
 
 
 def write_purchasing(book, axes, meta):
@@ -464,7 +464,7 @@ def write_purchasing(book, axes, meta):
     ws = book.wb.create_sheet("Purchasing")
     nax = len(axes)
     last_col = get_column_letter(2 + nax)
-    meta_of = lambda key: iferror(_case_text(meta, key), "")  # noqa: E731
+    meta_of = lambda key: iferror(text_part(_case_field(meta, key)), "")  # noqa: E731
     put_text(ws["A1"], "Request for quotation: lead screws" if all(not a.ball for a in axes)
              else "Request for quotation: ball screws" if all(a.ball for a in axes)
              else "Request for quotation: screws").font = Font(bold=True, size=14)
