@@ -124,7 +124,8 @@ def test_equality_is_right_or_raises_never_silently_wrong():
     for other in (True, False, np.bool_(True), Expr.wrap(True)):
         with pytest.raises(TypeError, match="TRUE"):
             x == other
-    for other in (None, [1, 2], {"a": 1}, object()):
+    assert (x == np.array(2.0)).text == "x=2"            # a 0-d array is its number
+    for other in (None, [1, 2], {"a": 1}, object(), np.array([1.0, 2.0])):
         with pytest.raises(TypeError, match="cannot hold"):
             x == other
     with pytest.raises(TypeError, match="TRUE"):

@@ -106,6 +106,8 @@ class Expr:
         formula has no None (a blank is :func:`blank`), no list and no object."""
         if isinstance(x, Expr):
             return x
+        if isinstance(x, np.ndarray) and x.ndim == 0:       # a numpy result of one number
+            x = x.item()
         if isinstance(x, (bool, np.bool_)):
             return Expr("TRUE" if x else "FALSE", value=float(x))
         if isinstance(x, str):
