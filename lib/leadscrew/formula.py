@@ -15,6 +15,13 @@ the workbook's live formulas cannot drift from the library.
     '=K*Fc*d^4/L^2'
     >>> sqrt(Expr("x") + 1).text
     'SQRT(x+1)'
+
+The sheets that are no sizing kernel (the Purchasing and Inputs sheets) write their formulas
+with the same algebra: texts joined (:func:`join`) and compared (``==`` as Excel compares,
+case ignored), ``IF``/``IFERROR``, text functions and lookups, each computing its value as
+the spreadsheet would, so that no formula text is written by hand and each cell stores the
+value of its own formula. An Excel error has the value NaN; a constant that is not finite, a
+comparison Excel would not compute alike and arithmetic on a text are refused.
 """
 
 import functools
@@ -24,11 +31,15 @@ import operator
 
 import numpy as np
 
-__all__ = ["Expr", "formula", "pi", "sqrt", "minimum", "maximum", "where", "both", "absolute", "sin",
-           "cos", "either", "lookup", "blank", "given", "range_abs", "total", "sumproduct", "peak_abs", "largest", "round_to", "excel_number"]
+__all__ = ["Expr", "formula", "pi", "sqrt", "minimum", "maximum", "where", "both", "absolute",
+           "sin", "cos", "either", "lookup", "blank", "given", "range_abs", "total",
+           "sumproduct", "peak_abs", "largest", "smallest", "round_to", "excel_number",
+           "excel_text", "join", "iferror", "text_part", "trim", "lower", "is_number", "index", "vlookup",
+           "count_if", "left", "mid", "find", "length", "substitute", "decimal_text",
+           "number_of", "not_available", "choose"]
 
-# precedence of Excel operators, low to high
-_CMP, _ADD, _MUL, _NEG, _POW, _ATOM = 1, 2, 3, 4, 5, 6
+# precedence of Excel operators, low to high (& joins texts below + and -)
+_CMP, _CAT, _ADD, _MUL, _NEG, _POW, _ATOM = 1, 2, 3, 4, 5, 6, 7
 
 pi = math.pi
 
@@ -83,30 +94,44 @@ class Expr:
     def __repr__(self):
         return f"Expr({self.text!r})"
 
+    @property
+    def formula(self):
+        """The expression as a cell's formula: ``=`` and its text."""
+        return "=" + self.text
+
     @staticmethod
     def wrap(x):
         """``x`` as an expression: a number, TRUE/FALSE, or a text literal for a str (a cell
-        or a defined name is an ``Expr`` already)."""
+        or a defined name is an ``Expr`` already). Anything else is refused (TypeError): a
+        formula has no None (a blank is :func:`blank`), no list and no object."""
         if isinstance(x, Expr):
             return x
+        if isinstance(x, np.ndarray) and x.ndim == 0:       # a numpy result of one number
+            x = x.item()
         if isinstance(x, (bool, np.bool_)):
             return Expr("TRUE" if x else "FALSE", value=float(x))
         if isinstance(x, str):
             return Expr('"' + x.replace('"', '""') + '"', value=x)
+        if not isinstance(x, (int, float, np.integer, np.floating)):
+            raise TypeError(f"a formula cannot hold {x!r} ({type(x).__name__}): numbers, "
+                            "texts and TRUE/FALSE only (a blank cell: blank() or given())")
         text = excel_number(x)
         return Expr(text, _ADD if text.startswith("-") else _ATOM, value=float(x))
 
     def _bin(self, op, other, prec, swap=False):
         a, b = (Expr.wrap(other), self) if swap else (self, Expr.wrap(other))
+        if prec == _CMP:
+            _comparable(a, op, b)
         left = a.text if a.prec >= prec and not (prec == _POW and a.prec == _POW) else f"({a.text})"
         # the right side needs brackets at equal precedence for - / ^ (left-associative in Excel)
         strict = op in ("-", "/", "^")
         right = b.text if (b.prec > prec or (b.prec == prec and not strict)) else f"({b.text})"
         value = None
         if a.value is not None and b.value is not None:
-            value = _OPS[op](a.value, b.value)
             if prec == _CMP:                   # TRUE/FALSE count as 1/0 in arithmetic
-                value = _plain(np.asarray(value, float))
+                value = _plain(np.asarray(_compare(op, a.value, b.value), float))
+            else:
+                value = _OPS[op](_number(a.value, op), _number(b.value, op))
         return Expr(f"{left}{op}{right}", prec, value)
 
     def __add__(self, o): return self._bin("+", o, _ADD)
@@ -123,7 +148,8 @@ class Expr:
     def __le__(self, o): return self._bin("<=", o, _CMP)
     def __gt__(self, o): return self._bin(">", o, _CMP)
     def __ge__(self, o): return self._bin(">=", o, _CMP)
-    # == and != write Excel's = and <> (a kernel's comparison, not Python identity)
+    # == and != write Excel's = and <> (a kernel's comparison, not Python identity); texts
+    # compare without regard to case, as in Excel
     def __eq__(self, o): return self._bin("=", o, _CMP)
     def __ne__(self, o): return self._bin("<>", o, _CMP)
     __hash__ = None
@@ -143,6 +169,41 @@ class Expr:
 _OPS = {"+": operator.add, "-": operator.sub, "*": operator.mul, "/": operator.truediv,
         "^": operator.pow, "<": operator.lt, "<=": operator.le, ">": operator.gt,
         ">=": operator.ge, "=": operator.eq, "<>": operator.ne}
+
+
+def _comparable(a, op, b):
+    """Refuse (TypeError) a comparison that would not be right in Excel: one of TRUE/FALSE or
+    of another comparison. Excel holds TRUE apart from 1 (``1=TRUE`` is FALSE, ``1<TRUE`` is
+    TRUE) while a value here is 1.0 for both, and it would read ``a>0=b`` as ``(a>0)=b``."""
+    for x in (a, b):
+        if x.prec == _CMP or x.text in ("TRUE", "FALSE"):
+            raise TypeError(f"{a.text}{op}{b.text}: a comparison with TRUE/FALSE or another "
+                            "comparison is not what Excel computes; use the condition itself, "
+                            "both(), either() or where(cond, 1, 0)")
+
+
+def _is_text(v):
+    """Whether a value is a text (or an array of texts)."""
+    return isinstance(v, str) or (isinstance(v, np.ndarray) and v.dtype.kind in "US")
+
+
+def _compare(op, a, b):
+    """Excel's comparison of two values: texts without regard to case, and a number below
+    any text (``1<"a"`` is TRUE), where Python would refuse or compare case."""
+    if _is_text(a) and _is_text(b):
+        a, b = np.char.lower(np.asarray(a, str)), np.char.lower(np.asarray(b, str))
+    elif _is_text(a) or _is_text(b):
+        a = np.full(np.shape(a), float(_is_text(a)))
+        b = np.full(np.shape(b), float(_is_text(b)))
+    return _OPS[op](a, b)
+
+
+def _number(v, op):
+    """A value in arithmetic: a text is refused (Excel gives #VALUE! for ``"a"+1``, Python
+    would join two texts)."""
+    if _is_text(v):
+        raise TypeError(f"a text ({v!r}) in arithmetic ({op}): join texts with join()")
+    return v
 
 
 def _plain(x):
@@ -174,6 +235,7 @@ def sqrt(x):
 
 
 def absolute(x):
+    """Magnitude: ``np.abs`` on numbers, ``ABS()`` on expressions."""
     return _call("ABS", x, fn=np.abs) if _is_expr(x) else np.abs(x)
 
 
@@ -214,15 +276,20 @@ def total(x):
     return _call("SUM", x, fn=np.sum) if _is_expr(x) else _along_last(np.sum, x)
 
 
-def sumproduct(a, b):
+def sumproduct(a, *rest):
     """Sum of element-wise products: ``SUMPRODUCT()`` in Excel, which evaluates its arguments
-    as arrays, so ``(F>0)*F^3`` over a range works without an array formula.
+    as arrays, so ``(F>0)*F^3`` over a range works without an array formula (one argument:
+    the sum of that array; TRUE/FALSE inside need an arithmetic operator, ``(k=x)*r``, as
+    Excel's SUMPRODUCT counts a bare TRUE as 0).
 
     >>> sumproduct(Expr("F") ** 2, Expr("t")).text
     'SUMPRODUCT(F^2,t)'
     """
-    return _call("SUMPRODUCT", a, b, fn=lambda x, y: np.sum(np.multiply(x, y))) \
-        if _is_expr(a, b) else _along_last(np.sum, a * b)
+    arrays = (a,) + rest
+    if _is_expr(*arrays):
+        return _call("SUMPRODUCT", *arrays,
+                     fn=lambda *v: np.sum(functools.reduce(np.multiply, v)))
+    return _along_last(np.sum, functools.reduce(operator.mul, arrays))
 
 
 def peak_abs(x):
@@ -242,6 +309,11 @@ def largest(x):
     return _call("MAX", x, fn=np.max) if _is_expr(x) else _along_last(np.max, x)
 
 
+def smallest(x):
+    """Smallest element of an array: ``MIN()`` of a range in Excel."""
+    return _call("MIN", x, fn=np.min) if _is_expr(x) else _along_last(np.min, x)
+
+
 def minimum(a, b):
     """Element-wise smaller of two values: ``MIN()`` in Excel."""
     return _call("MIN", a, b, fn=np.minimum) if _is_expr(a, b) else np.minimum(a, b)
@@ -252,14 +324,26 @@ def maximum(a, b):
     return _call("MAX", a, b, fn=np.maximum) if _is_expr(a, b) else np.maximum(a, b)
 
 
+def _logical(name, decisive, a, b):
+    """``NAME(a,b)`` (AND or OR); its value decided by a known ``decisive`` value (FALSE for
+    AND, TRUE for OR) even where the other argument has none."""
+    e = _call(name, a, b)
+    values = [Expr.wrap(x).value for x in (a, b)]
+    if any(v is not None and not np.ndim(v) and bool(v) == decisive for v in values):
+        e.value = float(decisive)
+    elif all(v is not None for v in values):
+        logic = np.logical_or if decisive else np.logical_and
+        e.value = _plain(np.asarray(logic(*values), float))
+    return e
+
+
 def both(a, b):
     """Logical and: ``AND()`` in Excel.
 
     >>> both(Expr("f") == "euler", Expr("c") == "article").text
     'AND(f="euler",c="article")'
     """
-    return _call("AND", a, b, fn=lambda x, y: float(bool(x) and bool(y))) if _is_expr(a, b) \
-        else np.logical_and(a, b)
+    return _logical("AND", False, a, b) if _is_expr(a, b) else np.logical_and(a, b)
 
 
 def _if(cond, a, b):
@@ -269,46 +353,70 @@ def _if(cond, a, b):
 def lookup(table, key, keys, column=None, columns=None, value=None):
     """The entry of a table for ``key`` in its list ``keys`` (and, for a two-way table,
     ``column`` in ``columns``): ``INDEX(table,MATCH(key,keys,0)[,MATCH(column,columns,0)])``,
-    exact matches only. ``value`` is what the library finds there (the expression's value).
+    exact matches only. ``value`` is what the library finds there (the expression's value);
+    without it, a one-way lookup finds its value in the values of ``table`` and ``keys``
+    (lists; texts matched without regard to case), #N/A (NaN) where the key is missing.
 
     >>> lookup(Expr("tab_E"), Expr("screw_material"), Expr("materials")).text
     'INDEX(tab_E,MATCH(screw_material,materials,0))'
+    >>> lookup(Expr("E", value=[1.0, 2.0]), "Steel", Expr("m", value=["brass", "steel"])).value
+    2.0
     """
-    args = [table, _call("MATCH", key, keys, 0)]
+    match = _call_or_error("MATCH", lambda k, ks, _: next(
+        (float(n) for n, x in enumerate(ks, 1) if _same_text(x, k)), math.nan), key, keys, 0)
+    args = [table, match]
     if column is not None:
         args.append(_call("MATCH", column, columns, 0))
-    e = _call("INDEX", *args)
-    e.value = value
+    e = index(*args) if column is None else _call("INDEX", *args)
+    if value is not None or column is not None:
+        e.value = value
     return e
 
 
 def blank(x):
     """Whether an optional input is left blank: ``x=""`` in Excel (its value: whether the
-    library has no value, ``x.value is None``).
+    library has no value or an empty text, ``x.value in (None, "")``).
 
     >>> blank(Expr("screw_friction")).text
     'screw_friction=""'
     """
     x = Expr.wrap(x)
-    return Expr(f'{x.text}=""', _CMP, float(x.value is None))
+    return Expr(f'{x.text}=""', _CMP, float(_is_blank(x.value)))
 
 
 def given(x):
     """Whether an optional input is filled in: ``x<>""`` in Excel."""
     x = Expr.wrap(x)
-    return Expr(f'{x.text}<>""', _CMP, float(x.value is not None))
+    return Expr(f'{x.text}<>""', _CMP, float(not _is_blank(x.value)))
+
+
+def _is_blank(v):
+    return v is None or (isinstance(v, str) and v == "")
 
 
 def either(a, b):
     """Logical or: ``OR()`` in Excel."""
-    return _call("OR", a, b, fn=lambda x, y: float(bool(x) or bool(y))) if _is_expr(a, b) \
-        else np.logical_or(a, b)
+    return _logical("OR", True, a, b) if _is_expr(a, b) else np.logical_or(a, b)
 
 
 def where(cond, a, b):
-    """``a`` where ``cond`` holds, else ``b``: ``IF()`` in Excel."""
-    return _call("IF", cond, a, b, fn=_if) if _is_expr(cond, a, b) \
-        else np.where(cond, a, b)
+    """``a`` where ``cond`` holds, else ``b``: ``IF()`` in Excel. Its value is the value of
+    the branch the condition's value takes (the other branch may have none); an error or a
+    text as the condition is an error."""
+    if not _is_expr(cond, a, b):
+        return np.where(cond, a, b)
+    e = _call("IF", cond, a, b)
+    cond, a, b = (Expr.wrap(x) for x in (cond, a, b))
+    if cond.value is None:
+        return e
+    if np.ndim(cond.value):
+        if a.value is not None and b.value is not None:
+            e.value = _plain(np.where(cond.value, a.value, b.value))
+    elif _is_error(cond.value) or _is_text(cond.value):     # #N/A, or #VALUE! for a text
+        e.value = math.nan
+    else:
+        e.value = (a if cond.value else b).value
+    return e
 
 
 def round_to(x, digits):
@@ -321,6 +429,201 @@ def round_to(x, digits):
     'ROUND(m,9)'
     """
     return _call("ROUND", x, digits, fn=np.round) if _is_expr(x) else np.round(x, digits)
+
+
+# -- texts, errors and lookups: each writes one Excel function and computes its value.
+# An Excel error (#N/A, #VALUE!, #DIV/0!) has the value NaN here; a text function of an
+# error is an error, as in Excel.
+
+def _is_error(v):
+    """Whether a value stands for an Excel error: a NaN or an infinity."""
+    return isinstance(v, (float, np.floating)) and not math.isfinite(v)
+
+
+def excel_text(v):
+    """A value as Excel writes it into a text (``""&x``): a text as it is, a number in up to
+    15 significant digits without a trailing ``.0`` (``3``, ``0.3``, ``1E+20``).
+
+    >>> excel_text(3.0), excel_text(0.1 + 0.2), excel_text("ball")
+    ('3', '0.3', 'ball')
+    """
+    if isinstance(v, str):
+        return v
+    return f"{float(v) + 0.0:.15g}".upper()
+
+
+def _call_or_error(name, fn, *args):
+    """``NAME(args)``; its value ``fn(*values)`` when every argument has one, an error (NaN)
+    when one of them is an error, as Excel's text and lookup functions give."""
+    e = _call(name, *args)
+    values = [Expr.wrap(a).value for a in args]
+    if all(v is not None for v in values):
+        e.value = math.nan if any(map(_is_error, values)) else fn(*values)
+    return e
+
+
+def join(*parts):
+    """Texts and numbers joined into one text: ``a&b&c`` in Excel (a number as Excel writes
+    it, :func:`excel_text`). TRUE/FALSE are refused (TypeError): Excel writes them as words,
+    while their value here is 1.0 or 0.0; join ``where(cond, "yes", "no")`` instead.
+
+    >>> e = join(Expr("kind", value="ball"), " screw, ", Expr("n", value=2.0))
+    >>> e.text, e.value
+    ('kind&" screw, "&n', 'ball screw, 2')
+    """
+    parts = [Expr.wrap(p) for p in parts]
+    for p in parts:
+        if p.prec == _CMP or p.text in ("TRUE", "FALSE"):
+            raise TypeError(f"join() of a TRUE/FALSE ({p.text}): Excel writes it as a word; "
+                            "join where(cond, text, other text)")
+    text = "&".join(p.text if p.prec >= _CAT else f"({p.text})" for p in parts)
+    values = [p.value for p in parts]
+    value = None
+    if all(v is not None for v in values):
+        value = math.nan if any(map(_is_error, values)) else "".join(map(excel_text, values))
+    return Expr(text, _CAT, value)
+
+
+def iferror(x, fallback):
+    """``x``, or ``fallback`` where ``x`` is an error: ``IFERROR()`` in Excel. Its value is
+    the fallback's where the value of ``x`` is an error (NaN), else that of ``x``.
+
+    >>> iferror(Expr("r", value=math.nan), "none").value
+    'none'
+    """
+    e = _call("IFERROR", x, fallback)
+    x, fallback = Expr.wrap(x), Expr.wrap(fallback)
+    e.value = fallback.value if _is_error(x.value) else x.value
+    return e
+
+
+def text_part(x):
+    """The text a value is, '' where it is a number or a blank: ``T()`` in Excel (a blank
+    cell looked up reads '' in every spreadsheet, where ``""&x`` gives "0" in Gnumeric)."""
+    return _call_or_error("T", lambda v: v if isinstance(v, str) else "", x)
+
+
+def trim(x):
+    """A text without leading, trailing and repeated spaces: ``TRIM()`` in Excel (a number
+    becomes its text)."""
+    return _call_or_error("TRIM", lambda v: " ".join(w for w in excel_text(v).split(" ") if w), x)
+
+
+def lower(x):
+    """A text in lower case: ``LOWER()`` in Excel."""
+    return _call_or_error("LOWER", lambda v: excel_text(v).lower(), x)
+
+
+def length(x):
+    """The number of characters of a text: ``LEN()`` in Excel."""
+    return _call_or_error("LEN", lambda v: float(len(excel_text(v))), x)
+
+
+def left(x, n):
+    """The first ``n`` characters of a text: ``LEFT()`` in Excel."""
+    return _call_or_error("LEFT", lambda v, k: excel_text(v)[:max(0, int(k))], x, n)
+
+
+def mid(x, start, n):
+    """``n`` characters of a text from the ``start``-th (1 the first): ``MID()`` in Excel."""
+    return _call_or_error("MID", lambda v, a, k: excel_text(v)[int(a) - 1:int(a) - 1 + int(k)],
+                      x, start, n)
+
+
+def find(needle, x):
+    """Where ``needle`` first occurs in the text ``x`` (1 the first character; case counts):
+    ``FIND()`` in Excel, an error (#VALUE!) where it does not occur."""
+    def position(n, v):
+        k = excel_text(v).find(excel_text(n))
+        return math.nan if k < 0 else float(k + 1)
+    return _call_or_error("FIND", position, needle, x)
+
+
+def decimal_text(x, decimals):
+    """A number as a text with ``decimals`` decimals: ``TEXT(x,"0.0")`` in Excel (rounded as
+    Python formats the double, which differs from Excel only on an exact half)."""
+    code = "0." + "0" * decimals if decimals else "0"
+    return _call_or_error("TEXT", lambda v, _: f"{float(v):.{decimals}f}", x, code)
+
+
+def number_of(x):
+    """The number a text spells: ``VALUE()`` in Excel (an error, #VALUE!, for other text)."""
+    def parse(v):
+        try:
+            return float(v)
+        except ValueError:
+            return math.nan
+    return _call_or_error("VALUE", parse, x)
+
+
+def is_number(x):
+    """Whether a cell holds a number: ``ISNUMBER()`` in Excel (a text, an error and a blank,
+    value None, are none)."""
+    x = Expr.wrap(x)
+    v = x.value
+    number = v is not None and not _is_text(v) and not _is_error(v)
+    return Expr(f"ISNUMBER({x.text})", value=float(number))
+
+
+def not_available():
+    """The error #N/A: ``NA()`` in Excel (its value NaN)."""
+    return Expr("NA()", value=math.nan)
+
+
+def _entry(values, k):
+    """Entry ``k`` (1 the first) of a list of values; an error (NaN) outside it."""
+    k = int(k)
+    return values[k - 1] if 1 <= k <= len(values) else math.nan
+
+
+def index(table, row):
+    """Entry ``row`` (1 the first) of a one-column range: ``INDEX(table,row)`` in Excel. Its
+    value is that entry of the table's value (a list); an error (NaN) outside the table.
+
+    >>> index(Expr("tab", value=["a", "b"]), Expr("r", value=2.0)).value
+    'b'
+    """
+    return _call_or_error("INDEX", lambda t, r: _plain(_entry(list(t), r)), table, row)
+
+
+def substitute(x, old, new):
+    """The text ``x`` with every ``old`` replaced by ``new``: ``SUBSTITUTE()`` in Excel."""
+    return _call_or_error("SUBSTITUTE", lambda v, o, n: excel_text(v).replace(
+        excel_text(o), excel_text(n)), x, old, new)
+
+
+def _same_text(a, b):
+    """Excel's equality of two cell values (texts without regard to case)."""
+    return bool(_compare("=", a, b))
+
+
+def vlookup(key, table, column):
+    """Column ``column`` of the first row of ``table`` whose first column equals ``key``
+    (exactly; texts without regard to case): ``VLOOKUP(key,table,column,FALSE)`` in Excel,
+    #N/A (NaN) where no row matches. The table's value is a list of rows."""
+    def find_row(k, rows, col, _exact):
+        return next((r[int(col) - 1] for r in rows if _same_text(r[0], k)), math.nan)
+    return _call_or_error("VLOOKUP", find_row, key, table, column, False)
+
+
+def count_if(cells, criterion):
+    """How many cells of a range equal ``criterion`` (texts without regard to case):
+    ``COUNTIF(cells,criterion)`` in Excel. A criterion with an operator (``">0"``) is refused,
+    its value would not be an equality."""
+    if isinstance(criterion, str) and criterion[:1] in "<>=":
+        raise ValueError(f"count_if() counts equal cells, not {criterion!r}")
+    return _call_or_error("COUNTIF", lambda c, k: float(sum(_same_text(v, k) for v in c)),
+                      cells, criterion)
+
+
+def choose(k, *options):
+    """Option ``k`` (1 the first) of ``options``: ``CHOOSE(k,options...)`` in Excel; an error
+    (NaN) outside them."""
+    e = _call("CHOOSE", k, *options)
+    k = Expr.wrap(k)
+    if k.value is not None:
+        e.value = _entry([Expr.wrap(o).value for o in options], round(k.value))
+    return e
 
 
 def formula(kernel):

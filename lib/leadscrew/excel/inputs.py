@@ -8,16 +8,17 @@ from openpyxl.styles import Alignment, Font
 from openpyxl.worksheet.datavalidation import DataValidation
 
 from .. import schema
-from ..formula import excel_number
+from ..formula import Expr, blank, excel_number, join, lookup, where
 from ..motion import PHASE_NAMES
 from ..schema import field_of as schema_field
 from ..supports import end_supports
 from ..units import UNIT_SYSTEMS, deg
-from .book import (EXTRA_KINDS, GREY, THIN, YELLOW, cell_ref, put_formula, put_text,
+from .book import (EXTRA_KINDS, GREY, THIN, UNKNOWN, YELLOW, cell_ref, put_formula, put_text,
                    write_header, write_title)
 from .formats import display_format, input_format
 
-__all__ = ["INPUTS", "GROUP_PREFIX", "input_name", "input_values", "snap", "write_inputs"]
+__all__ = ["INPUTS", "GROUP_PREFIX", "input_name", "input_values", "snap", "write_inputs",
+           "unit_size", "unit_label", "put_expr"]
 
 
 def _inputs():
@@ -83,6 +84,26 @@ def snap(x):
     return float(f"{x:.15g}") if math.isfinite(x) else x
 
 
+def put_expr(book, cell, e):
+    """Write the formula of the expression ``e`` into ``cell`` with its value (none stored
+    where the expression has none: a spreadsheet computes it on load)."""
+    return put_formula(book, cell, e.formula, UNKNOWN if e.value is None else e.value)
+
+
+def unit_size(ax, kind):
+    """The size of one display unit of ``kind`` in the axis' unit system, looked up on the
+    Tables sheet (an expression with its value)."""
+    return lookup(Expr("unit_sizes"), kind, Expr("unit_kinds"), Expr(ax.n("units")),
+                  Expr("unit_systems"), value=ax.unit_size(kind))
+
+
+def unit_label(ax, kind):
+    """The label of the display unit of ``kind`` in the axis' unit system, looked up on the
+    Tables sheet as a text (an expression with its value)."""
+    return join("", lookup(Expr("unit_labels"), kind, Expr("unit_kinds"), Expr(ax.n("units")),
+                           Expr("unit_systems"), value=ax.unit_label(kind)))
+
+
 def write_inputs(ax):
     """The Inputs sheet of the axis ``ax`` (:class:`leadscrew.excel.calculation.AxisSheets`):
     one row per :data:`INPUTS` row, the yellow cell in display units and its SI cell named."""
@@ -103,7 +124,7 @@ def write_inputs(ax):
     ws["D3"].alignment = Alignment(wrap_text=True, vertical="top")
     ws.merge_cells("D3:F3")                   # within the printed columns, not past them
     ws.row_dimensions[3].height = 24
-    dv = DataValidation(type="list", formula1=f'"{ax.units.name}"', allow_blank=False,
+    dv = DataValidation(type="list", formula1=Expr.wrap(ax.units.name).text, allow_blank=False,
                         showErrorMessage=True, errorStyle="stop",
                         errorTitle="unit system fixed",
                         error=f"The numbers of this sheet are in {ax.units.name} units. "
@@ -133,7 +154,7 @@ def write_inputs(ax):
             if choices:
                 if choices not in dvs:
                     dvs[choices] = DataValidation(
-                        type="list", formula1=f"={choices}", allow_blank=optional,
+                        type="list", formula1=Expr(choices).formula, allow_blank=optional,
                         showErrorMessage=True, errorStyle="stop", errorTitle=text[:32],
                         error="Choose one of the list (Tables sheet).")
                     ws.add_data_validation(dvs[choices])
@@ -146,11 +167,13 @@ def write_inputs(ax):
             validate_number(ax, ws, v, schema_field(
                 group, "external_force" if field.startswith("external ") else field),
                 kind, optional)
-            ax.write_label(ws, row, 4, kind)
-            si = put_formula(ax.book, ws.cell(row, 5),
-                             f'=IF(C{row}="","",C{row}*{ax.size(kind)})' if optional
-                             else f"=C{row}*{ax.size(kind)}",
-                             "" if v.value is None else v.value * ax.unit_size(kind))
+            label = unit_label(ax, kind)
+            put_expr(ax.book, ws.cell(row, 4), label)
+            shown = Expr(v.coordinate, value=v.value)
+            si_value = shown * unit_size(ax, kind)
+            if optional:
+                si_value = where(blank(shown), "", si_value)
+            si = put_expr(ax.book, ws.cell(row, 5), si_value)
             si.number_format = display_format(ax.book.cache.get(
                 (ws.title, si.coordinate)))
             si.fill = GREY
