@@ -42,9 +42,9 @@ def tmp_out(tmp_path):
 
 
 #: test files that drive the product around the engine (widgets, browser, server, workbook
-#: files, command line, fuzzing through them); every other test, and the library's doctests,
-#: test the engine itself and carry the ``engine`` mark: ``pytest -m engine`` runs them alone
-#: in about 20 s
+#: files, command line, fuzzing through them); every other test but a slow one, and the
+#: library's doctests, test the engine itself and carry the ``engine`` mark:
+#: ``pytest -m engine`` runs them alone in about 20 s
 _AROUND_THE_ENGINE = {"test_views.py", "test_browser.py", "test_serving.py", "test_export.py",
                       "test_cli.py", "test_fuzz.py", "test_review.py"}
 
@@ -53,6 +53,7 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         path = item.path
         if path.suffix == ".ipynb" or path.name in _AROUND_THE_ENGINE \
-                or "views" in path.parts or "excel" in path.parts:
+                or "views" in path.parts or "excel" in path.parts \
+                or item.get_closest_marker("slow"):
             continue
         item.add_marker(pytest.mark.engine)

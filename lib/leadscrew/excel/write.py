@@ -126,7 +126,7 @@ def _checked_meta(meta):
     if not isinstance(meta, dict):
         raise InputError("meta", type(meta).__name__, "must be a dict of the case's fields")
     for key in ("name", "revision", "date", "notes", "text"):
-        if meta.get(key) is not None and not isinstance(meta[key], datetime.date):
+        if isinstance(meta.get(key), str):          # (a revision may be a number, a date a date)
             check_text(f"meta[{key!r}]", meta[key])
     unit_system(meta.get("units", "metric"))
     return dict(meta)
