@@ -410,3 +410,24 @@ def test_the_purchasing_values_of_unusual_designs_are_what_both_engines_compute(
                             assert got in ("", None), where_
                         else:
                             assert got == want, where_
+
+
+@pytest.mark.slow
+def test_a_blank_quantity_is_one_in_both_engines(tmp_path):
+    """The Purchasing quantity of a case whose quantity cell was cleared is 1 in LibreOffice
+    and in Gnumeric (a blank looked up is "" in one and 0 in the other)."""
+    from openpyxl import load_workbook
+    from test_export import recalc, recalc_gnumeric
+    from leadscrew.cases import load_case
+    from leadscrew.data import data_dir
+    from leadscrew.export import export_case
+    book = tmp_path / "blank.xlsx"
+    export_case(load_case(pathlib.Path(data_dir()) / "cases" / "thk_transfer.toml"), book)
+    wb = load_workbook(book)
+    [cell] = [row[1] for row in wb["Tables"].iter_rows() if row[0].value == "quantity"]
+    cell.value = None
+    wb.save(book)
+    for done in (recalc(tmp_path, book)[0], recalc_gnumeric(tmp_path, book)):
+        ws = load_workbook(done, data_only=True)["Purchasing"]
+        [row] = [r for r in ws.iter_rows() if r[0].value == "quantity per machine"]
+        assert row[2].value == 1, done

@@ -15,7 +15,7 @@ from openpyxl.utils import get_column_letter
 from ..accuracy import class_deviation, class_hits, in_band
 from ..cells import accuracy_columns, accuracy_rows, standard_used
 from ..formula import (Expr, absolute, blank, both, count_if, decimal_text, either, find,
-                       iferror, index, join, left, length, lookup, mid, number_of, pi,
+                       iferror, index, join, left, length, lookup, maximum, mid, number_of, pi,
                        smallest, sumproduct, text_part, total, trim, vlookup, where)
 from ..life import rating_on_revolutions
 from ..units import deg
@@ -413,8 +413,10 @@ def _purchase_values(ax, meta, row):
     if isinstance(qty, dict):
         out["quantity per machine"] = ("num", qty.get(ax.title, 1), "0")
     else:
-        out["quantity per machine"] = _formula(iferror(number_of(
-            join("", _case_field(meta, "quantity"))), 1), "0")
+        # a blank field is 1 in every engine: LibreOffice looks a blank up as "" (VALUE gives
+        # #VALUE!), Gnumeric as 0; a case's quantity is at least 1
+        out["quantity per machine"] = _formula(maximum(1, iferror(number_of(
+            join("", _case_field(meta, "quantity"))), 1)), "0")
     for fld in ("spares", "required date") + _RFQ_WIDE:
         out[fld] = buyer
     return out
