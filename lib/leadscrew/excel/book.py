@@ -39,6 +39,7 @@ RED_DXF = PatternFill("solid", fgColor="FFF4C2C2", bgColor="FFF4C2C2")
 GOV_DXF = PatternFill("solid", fgColor="FFFFD966", bgColor="FFFFD966")
 YELLOW_DXF = PatternFill("solid", fgColor="FFFFF9C4", bgColor="FFFFF9C4")
 HEAD_FONT = Font(bold=True, color="FFFFFF")
+SECTION_FONT = Font(bold=True, size=12, color="1F4E79")     # a section's heading on a sheet
 THIN = Border(bottom=Side(style="thin", color="BBBBBB"))
 SCI = "0.00000E+00"   # a first format some cells get before their value's own
 
@@ -98,6 +99,16 @@ def write_title(ws, text, sub=""):
     put_text(ws["A1"], text).font = Font(bold=True, size=14)
     if sub:
         put_text(ws["A2"], sub).font = Font(italic=True, color="555555")
+
+
+def note_row(ws, row, text, last_col):
+    """A line of explanation in italics at ``row``, across columns A to ``last_col`` (merged,
+    wrapped: :func:`.printing.print_setup` gives the row the height of its lines)."""
+    c = put_text(ws.cell(row, 1), text)
+    c.font = Font(italic=True, color="555555")
+    c.alignment = Alignment(wrap_text=True, vertical="top")
+    ws.merge_cells(start_row=row, start_column=1, end_row=row, end_column=last_col)
+    return c
 
 
 class Book:

@@ -22,12 +22,18 @@ from ..motion import (PHASE_NAMES, cycles_dwell, move_time, peak_speed, phase_fo
                       run_distance, run_time, signed)
 from ..sizing import size_axis
 from ..units import UNIT_SYSTEMS, deg, unit_system
-from .book import (EXTRA_KINDS, HEAD, HEAD_FONT, THIN, UNKNOWN, cell_ref, put_formula,
-                   put_text, write_header, write_title)
+from .book import (EXTRA_KINDS, HEAD, HEAD_FONT, SECTION_FONT, THIN, UNKNOWN, cell_ref,
+                   note_row, put_formula, put_text, write_header, write_title)
+from .checks import checks_sheet
 from .formats import display_format, sig_format
 from .inputs import input_name
 
-__all__ = ["AxisSheets"]
+__all__ = ["AxisSheets", "CALC_COLUMNS"]
+
+#: the columns of the Calculation sheet (heading, width); the last, the formula text, is not
+#: printed
+CALC_COLUMNS = (("quantity", 48), ("key", 26), ("SI value", 14), ("SI unit", 9),
+                ("value", 14), ("unit", 9), ("formula", 60))
 
 
 class AxisSheets:
@@ -176,15 +182,38 @@ class AxisSheets:
         group, field = key.split(".")
         return self.n(input_name(group, field))
 
-    # -- quantity sheets
+    # -- the Calculation sheet
+    def calculation_sheet(self):
+        """The axis's Calculation sheet, made at the first call: its title, the column
+        headings in row 4 and the rows that :meth:`qsheet` and :meth:`q` write from row 5."""
+        ws = getattr(self, "calc_ws", None)
+        if ws is None:
+            ws = self.calc_ws = self.sheet("Calculation")
+            write_title(ws, f"Calculation: {self.heading}", "Every quantity of the sizing, "
+                        "section by section: the SI value (the named cell the formulas use) "
+                        "and the value in display units")
+            write_header(ws, 4, [t for t, _ in CALC_COLUMNS], [w for _, w in CALC_COLUMNS])
+            ws.freeze_panes = "A5"
+            ws._next = 5
+            ws._blocks = []
+        return ws
+
     def qsheet(self, title, sub):
-        """A new quantity sheet: title, headings, and rows written by :meth:`q` from row 5."""
-        ws = self.sheet(title)
-        write_title(ws, f"{title}: {self.heading}", sub)
-        write_header(ws, 4, ["quantity", "key", "SI value", "SI unit", "value", "unit", "formula"],
-                     [40, 26, 16, 10, 18, 10, 60])
-        ws.freeze_panes = "A5"
-        ws._next = 5
+        """Start the section ``title`` of the Calculation sheet (its heading, the line ``sub``
+        under it, a blank row above all but the first) and return the sheet, for :meth:`q`
+        to write the section's rows. A printed page may break before a section, never inside
+        one (``ws._blocks``, :func:`.printing.print_setup`)."""
+        ws = self.calculation_sheet()
+        if ws._blocks:
+            ws._next += 1
+        r = ws._next
+        ws._blocks.append(r)
+        put_text(ws.cell(r, 1), title).font = SECTION_FONT
+        ws.row_dimensions[r].height = 18
+        ws._next = r + 1
+        if sub:
+            note_row(ws, ws._next, sub, len(CALC_COLUMNS) - 1)
+            ws._next += 1
         return ws
 
     def q(self, ws, key, formula_text, kind, text, name=None):
@@ -230,23 +259,33 @@ class AxisSheets:
         ws._next += 1
 
     def finish(self, ws):
-        """The print of a quantity sheet: one page, the formula-text column left out (the
-        live formulas are in the file; the page shows the values)."""
+        """The print area of the Calculation sheet: its rows so far, the formula-text column
+        left out (the live formulas are in the file; the page shows the values)."""
         ws.print_area = f"A1:F{ws._next - 1}"
 
     # -- the calculation
     def write_calculation(self):
-        """The Phases sheet (kinematics and the phase table) and the calculation sheets of
-        the one declaration (:func:`leadscrew.model.declare`, evaluated by
-        :class:`leadscrew.cells.Cells`)."""
-        n, i = self.n, self.i
+        """The Calculation sheet, one section below the other: the move's kinematics, then
+        the sections of the one declaration (:func:`leadscrew.model.declare`, evaluated by
+        :class:`leadscrew.cells.Cells`: Thrust, Speed, Life or Nut, Accuracy, Drive); and the
+        phase table of the cycle, under the checks on the Checks sheet
+        (:func:`.checks.checks_sheet`), where the declaration adds the cycle time."""
+        ws = self.qsheet("Move", "The kinematics of one move; the axial force, speed and "
+                         "torque of each phase are in the phase table on the Checks sheet")
+        self._write_move(ws)
+        checks = checks_sheet(self)
+        self._write_phase_table(checks, checks._next)
+        # the sizing itself: the one declaration (leadscrew.model), evaluated as cells
+        self.cells = Cells(self)
+        declare(self.cells)
+        self.finish(ws)
+
+    def _write_move(self, ws):
+        """The kinematics rows of one move: acceleration, top speed, ramp, run and move
+        times, dwell and the axis's inclination."""
+        i = self.i
         E = lambda key: Expr(self.names[key])    # noqa: E731
         I = lambda key: Expr(i(key))             # noqa: E731
-
-        # Motion: kinematics and the phase table
-        ws = self.qsheet("Phases", "The round trip: kinematics, and the axial force, speed and "
-                         "torque of each phase (SI units)")
-        self.sub(ws, "Move kinematics")
         self.q(ws, "move_acceleration", "=" + where(
             Expr(f'{i("profile.ramp_time")}<>""'),
             ramp_acceleration.expr(speed=I("profile.speed"),
@@ -274,7 +313,20 @@ class AxisSheets:
         self.q(ws, "axis_angle", f'=IF({i("axis.orientation")}="inclined",{i("axis.incline")},'
                f'INDEX(orientation_deg,MATCH({i("axis.orientation")},orientations,0))*'
                f'{excel_number(deg)})', "angle", "inclination of the outbound direction")
-        r0 = ws._next + 2
+
+    def _write_phase_table(self, ws, top):
+        """The phase table of the round trip on ``ws`` from row ``top``: a heading, the column
+        headings and a row per phase (time, distance, speeds, acceleration, process and axial
+        force; the declaration fills the drive's columns, :data:`leadscrew.cells.PHASE_COLUMNS`)
+        with the defined names ``phase_<column>`` of its columns."""
+        n, i = self.n, self.i
+        E = lambda key: Expr(self.names[key])    # noqa: E731
+        I = lambda key: Expr(i(key))             # noqa: E731
+        put_text(ws.cell(top, 1), "Phases: the round trip").font = SECTION_FONT
+        ws.row_dimensions[top].height = 18
+        note_row(ws, top + 1, "The axial force, speed and torque of each phase (SI units), "
+                 "from the move's kinematics on the Calculation sheet", 11)
+        r0 = top + 2
         cols = ["phase", "direction", "time [s]", "distance [m]", "speed start [m/s]",
                 "speed end [m/s]", "acceleration [m/s²]", "process force [N]",
                 "axial force [N]", "max speed [m/s]", "mean screw speed [rad/s]"]
@@ -285,8 +337,6 @@ class AxisSheets:
             c = put_text(ws.cell(r0, j), t)
             c.fill, c.font = HEAD, HEAD_FONT
             c.alignment = Alignment(wrap_text=True)
-        for j in range(8, len(cols) + 1):
-            ws.column_dimensions[get_column_letter(j)].width = 14
         rows = range(r0 + 1, r0 + 9)
         L = {}
         for j, key in enumerate(["name", "direction", "time", "distance", "v0", "v1", "acc",
@@ -329,18 +379,6 @@ class AxisSheets:
         self.phase_cols, self.phase_rows = L, rows
         self.phases_ws = ws
         ws._next = r0 + 10
-        # the sizing itself: the one declaration (leadscrew.model), evaluated as cells
-        self.cells = Cells(self)
-        declare(self.cells)
-        self.finish(ws)
-        ws.print_area = f"A1:{get_column_letter(len(cols))}{ws._next - 1}"
-        # the phase table runs under the quantity columns: narrow them so that it prints
-        # one page wide at a readable size (the formula text is cut at the cell's edge)
-        for col, width in (("A", 30), ("B", 18), ("G", 16)):
-            ws.column_dimensions[col].width = width
-        ws.row_dimensions[r0].height = 30          # two-line headings with their units
-        for sheet in self.cells.sheets:
-            self.finish(sheet)
 
     def store_phase_values(self):
         """The library's values of the phase table's formulas (the motion's phase table and

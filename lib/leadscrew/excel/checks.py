@@ -1,29 +1,59 @@
 """The Checks sheet of one axis: each check's value against its limit, the margin, pass or
-FAIL and the governing check, every cell a live formula of the calculation sheets."""
+FAIL and the governing check, every cell a live formula of the Calculation sheet; under the
+checks, the phase table of the cycle they judge (written by
+:meth:`leadscrew.excel.calculation.AxisSheets.write_calculation`)."""
 
 from openpyxl.formatting.rule import FormulaRule
 from openpyxl.styles import Alignment, Font
+from openpyxl.utils import get_column_letter
 
 from ..margins import margin_above, margin_below
 from .book import (GOV_DXF, GREEN_DXF, RED_DXF, SCI, THIN, UNKNOWN, cell_ref, put_formula,
                    put_text, write_header, write_title)
 from .formats import display_format, percent_format
 
-__all__ = ["write_checks"]
+__all__ = ["checks_sheet", "write_checks"]
+
+#: the columns of the check table (heading, width); the basis spans the last six columns,
+#: which the phase table under the checks needs (16 in all)
+CHECK_COLUMNS = (("check", 26), ("key", 16), ("value", 13), ("limit", 13), ("unit", 9),
+                 ("margin", 10), ("result", 11), ("governing", 11), ("value SI", 14),
+                 ("limit SI", 14), ("basis", 9))
+BASIS_COLUMNS = (11, 16)        # first and last column of a check's basis (K:P, merged)
+FIRST_ROW = 5                   # the first check's row (the Purchasing sheet reads from it)
 
 
-def write_checks(ax):
-    """The Checks sheet of the axis ``ax`` (:class:`leadscrew.excel.calculation.AxisSheets`),
-    from the checks the calculation sheets kept (``ax.cells.checks``); names ``margin_<key>``,
-    ``governing`` and ``passed``."""
-    ws = ax.sheet("Checks")
+def checks_sheet(ax):
+    """The Checks sheet of the axis ``ax`` (:class:`leadscrew.excel.calculation.AxisSheets`):
+    its title and headings, the rows from :data:`FIRST_ROW` kept for the checks and their
+    summary (:func:`write_checks`); ``ws._next`` is the first row free under them."""
+    ws = ax.checks_ws = ax.sheet("Checks")
     ax.checks_sheet = ws.title
     write_title(ws, f"Checks: {ax.heading}", "Value against limit; margin is the unused "
                 "fraction of the limit. The governing check has the least margin.")
-    write_header(ws, 4, ["check", "key", "value", "limit", "unit", "margin", "result",
-                         "governing", "value SI", "limit SI", "basis"],
-                 [26, 16, 13, 13, 9, 10, 8, 11, 14, 14, 44])
-    r = 5
+    write_header(ws, FIRST_ROW - 1, [t for t, _ in CHECK_COLUMNS],
+                 [w for _, w in CHECK_COLUMNS])
+    first, last = BASIS_COLUMNS
+    for j in range(first + 1, last + 1):
+        ws.column_dimensions[get_column_letter(j)].width = CHECK_COLUMNS[-1][1]
+    _merge_basis(ws, FIRST_ROW - 1)
+    ws.freeze_panes = f"A{FIRST_ROW}"
+    # the checks, a blank row, the governing check and the all-pass rows, a blank row
+    ws._next = FIRST_ROW + len(ax.report.checks) + 4
+    return ws
+
+
+def _merge_basis(ws, row):
+    first, last = BASIS_COLUMNS
+    ws.merge_cells(start_row=row, start_column=first, end_row=row, end_column=last)
+
+
+def write_checks(ax):
+    """The check table on the axis's Checks sheet (:func:`checks_sheet`), from the checks the
+    Calculation sheet kept (``ax.cells.checks``); names ``margin_<key>``, ``governing`` and
+    ``passed``. The sheet's print area: the checks and the phase table under them."""
+    ws = ax.checks_ws
+    r = FIRST_ROW
     first = r
     gov_range = f"$F${first}:$F${first + len(ax.report.checks) - 1}"
     gov = ax.report.governing
@@ -69,8 +99,9 @@ def write_checks(ax):
             ws.cell(r, 11).value = (ck.source + " (value or limit: library value at export)"
                                     ).strip()
         ws.cell(r, 11).alignment = Alignment(wrap_text=True, vertical="top")
-        for j in range(1, 12):
+        for j in range(1, BASIS_COLUMNS[1] + 1):
             ws.cell(r, j).border = THIN
+        _merge_basis(ws, r)
         r += 1
     last = r - 1
     rng = f"$F${first}:$F${last}"
@@ -94,5 +125,4 @@ def write_checks(ax):
                                                    fill=RED_DXF))
     ws.conditional_formatting.add(f"A{first}:H{last}", FormulaRule(
         formula=[f'$H{first}="governing"'], fill=GOV_DXF, font=Font(bold=True)))
-    ws.print_area = f"A1:K{r + 2}"
-    ws.freeze_panes = "A5"
+    ws.print_area = f"A1:{get_column_letter(BASIS_COLUMNS[1])}{ws._next - 1}"

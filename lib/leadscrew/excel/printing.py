@@ -26,30 +26,40 @@ def _row_height(ws, r):
     return ws.row_dimensions[r].height or _ROW_POINTS
 
 
+def _text_width(ws, cell, merged):
+    """The width [characters] a cell's text wraps in: its column's, or that of the columns it
+    is merged across (``merged``: (row, column) of a merged range's first cell -> its last
+    column)."""
+    last = merged.get((cell.row, cell.column), cell.column)
+    return sum(ws.column_dimensions[get_column_letter(j)].width or 13
+               for j in range(cell.column, last + 1))
+
+
 def _fit_rows(ws):
     """Rows whose wrapped text takes more than one line are given the height of its lines
     (LibreOffice and Excel keep a row's height as the file gives it): nothing cut off."""
+    merged = {(m.min_row, m.min_col): m.max_col for m in ws.merged_cells.ranges}
     lines = {}
     for (r, _), c in list(ws._cells.items()):       # the cells written (ws[r] would add more)
         if (isinstance(c.value, str) and c.data_type == "s" and c.alignment.wrap_text
                 and len(c.value) > 8):
-            w = ws.column_dimensions[c.column_letter].width or 13
+            w = _text_width(ws, c, merged)
             lines[r] = max(lines.get(r, 1), math.ceil(len(c.value) / (1.05 * w)))
     for r, n in lines.items():
         if n > 1 and not ws.row_dimensions[r].height:
             ws.row_dimensions[r].height = 13.5 * n + 2
 
 
-def _page_breaks(ws, blocks, capacity):
+def _page_breaks(ws, blocks, capacity, rows):
     """Rows to start a new page at: only where a block (a section with its heading, a group
     of inputs) begins, when the block would not fit on the page so far, so that no heading is
-    left at the foot of a page."""
+    left at the foot of a page. ``rows``: the last row printed."""
     if not blocks:
         return []
     repeat = _row_height(ws, blocks[0] - 1) if ws.print_title_rows else 0
     used = sum(_row_height(ws, r) for r in range(1, blocks[0]))
     breaks = []
-    for start, end in zip(blocks, blocks[1:] + [ws.max_row + 1]):
+    for start, end in zip(blocks, blocks[1:] + [rows + 1]):
         h = sum(_row_height(ws, r) for r in range(start, end))
         if used + h > capacity and used > repeat:
             breaks.append(start)
@@ -58,12 +68,37 @@ def _page_breaks(ws, blocks, capacity):
     return breaks
 
 
+def _layout(ws, width, rows, height, across, down):
+    """(pages, page-break rows, scale) of a sheet of sections printed one page wide on a page
+    of ``across`` x ``down`` points: the scale its width allows (at most 100 %), breaks
+    between its sections (``ws._blocks``) or, a sheet without sections, wherever a page is
+    full."""
+    percent = max(10, min(100, 100 * across / width))
+    capacity = 0.97 * down * 100 / percent
+    blocks = getattr(ws, "_blocks", None) or []
+    if blocks:
+        breaks = _page_breaks(ws, blocks, capacity, rows)
+        return len(breaks) + 1, breaks, percent
+    return max(1, math.ceil(height / capacity)), [], percent
+
+
+def _tall_orientation(ws, width, rows, height, page_w, page_h):
+    """(upright, page-break rows) of a sheet that may take pages, printed to row ``rows``
+    (``height`` points): the orientation that prints it in fewer pages, or at the larger
+    scale in as many."""
+    up = _layout(ws, width, rows, height, page_w, page_h)
+    side = _layout(ws, width, rows, height, page_h + 36, page_w - 36)
+    upright = (up[0], -up[2]) <= (side[0], -side[2])
+    return upright, (up if upright else side)[1]
+
+
 def print_setup(book, meta):
     """One print style for every printed sheet: A4 for a metric case, Letter for an inch
-    one; portrait when the printed columns fit, else landscape; one page wide; a sheet on one
-    page, or one that breaks between its sections (``ws._blocks``: Inputs, Purchasing) at a
-    fixed scale with a page break before a section that would not fit; the case and revision
-    in the header, the sheet and page number in the footer. Hidden sheets (Tables, the RFQ
+    one; one page wide; a sheet fitted whole on its page in the orientation that prints it
+    larger, or a sheet that takes pages (``ws._blocks``, its sections: Calculation, Purchasing;
+    ``ws._flow``: Inputs) at the scale its width allows, in the orientation that needs fewer
+    pages, with a page break before a section that would not fit; the case and revision in
+    the header, the sheet and page number in the footer. Hidden sheets (Tables, the RFQ
     catalogue) are not printed."""
     from openpyxl.utils import column_index_from_string
     letter = meta.get("units") == "inch"
@@ -83,26 +118,19 @@ def print_setup(book, meta):
         _fit_rows(ws)
         rows = int("".join(ch for ch in cols[-1] if ch.isdigit()) or ws.max_row)
         height = sum(_row_height(ws, r) for r in range(1, rows + 1))
-        # the orientation that prints larger: a sheet of sections by its width alone (it may
-        # take pages), another one fitted whole on its page
-        tall = bool(getattr(ws, "_blocks", None) or getattr(ws, "_flow", False))
-        scale_up = min(1, page_w / width, math.inf if tall else page_h / height)
-        scale_side = min(1, (page_h + 36) / width, math.inf if tall else (page_w - 36) / height)
-        upright = scale_up >= scale_side or (tall and scale_up >= 0.75)
-        ws.page_setup.orientation = "portrait" if upright else "landscape"
-        across, down = (page_w, page_h) if upright else (page_h + 36, page_w - 36)
-        if tall:
-            percent = max(10, min(100, 100 * across / width))
-            ws.sheet_properties.pageSetUpPr.fitToPage = True
-            ws.page_setup.fitToWidth = 1
-            ws.page_setup.fitToHeight = 0
-            for r in _page_breaks(ws, getattr(ws, "_blocks", None) or [],
-                                  0.97 * down * 100 / percent):
-                ws.row_breaks.append(Break(id=r - 1))
+        if getattr(ws, "_blocks", None) or getattr(ws, "_flow", False):
+            upright, breaks = _tall_orientation(ws, width, rows, height, page_w, page_h)
         else:
-            ws.sheet_properties.pageSetUpPr.fitToPage = True
-            ws.page_setup.fitToWidth = 1
-            ws.page_setup.fitToHeight = 1
+            # a sheet fitted whole on its page: the orientation that prints it larger
+            scale_up = min(1, page_w / width, page_h / height)
+            scale_side = min(1, (page_h + 36) / width, (page_w - 36) / height)
+            upright, breaks = scale_up >= scale_side, None
+        ws.page_setup.orientation = "portrait" if upright else "landscape"
+        ws.sheet_properties.pageSetUpPr.fitToPage = True
+        ws.page_setup.fitToWidth = 1
+        ws.page_setup.fitToHeight = 0 if breaks is not None else 1
+        for r in breaks or []:
+            ws.row_breaks.append(Break(id=r - 1))
         ws.page_margins.left = ws.page_margins.right = 0.5
         ws.page_margins.top = ws.page_margins.bottom = 0.75
         ws.page_margins.header = ws.page_margins.footer = 0.3

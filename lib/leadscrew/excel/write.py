@@ -75,8 +75,8 @@ def build_workbook(axes, meta=None, candidates=None):
             raise InputError("axes", name, f"gives the sheet prefix {prefix!r} twice (axis "
                              "names must differ in more than case and punctuation)")
         used.add(prefix.casefold())
-        if prefix and len(prefix) > 20:
-            raise InputError("axes", name, "must be at most 20 characters for sheet names")
+        if prefix and len(prefix) > 19:      # 'X Calculation' within Excel's 31 characters
+            raise InputError("axes", name, "must be at most 19 characters for sheet names")
         writers.append(AxisSheets(book, str(name), prefix, objs, meta))
     for w in writers:
         write_inputs(w)
