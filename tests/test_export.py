@@ -220,8 +220,7 @@ def test_machine_workbook_names_and_formulas(tmp_path):
     path = export_case(c, tmp_path / "xyz.xlsx")
     wb = load_workbook(path)
     for ax in "XYZ":
-        for sheet in ("Inputs", "Phases", "Thrust", "Speed", "Life", "Drive", "Checks",
-                      "Charts"):
+        for sheet in ("Inputs", "Calculation", "Checks"):
             assert f"{ax} {sheet}" in wb.sheetnames
         assert f"{ax}_peak_force" in wb.defined_names
         assert f"{ax}_screw_lead" in wb.defined_names
@@ -1012,6 +1011,47 @@ def test_print_setup_paper_headers_and_hidden_tables(tmp_path, name):
         assert "0.00000E+00" not in formats, ws.title
 
 
+@pytest.mark.parametrize("name", ["thk_transfer", "machine_xyz"])
+def test_one_calculation_and_one_checks_sheet_per_axis(tmp_path, name):
+    """Each axis has one Calculation sheet, its sections one below the other (page breaks
+    only before a section's heading), and one Checks sheet: the checks from row 5 (the
+    Purchasing sheet reads them there), the phase table under them and the two charts side
+    by side inside the print area, the data they plot below it."""
+    from openpyxl.utils import column_index_from_string
+    c = case(name)
+    wb = load_workbook(export_case(c, tmp_path / f"{name}.xlsx"))
+    prefixes = [f"{n} " for n in c.axes] if c.machine else [""]
+    assert [s for s in wb.sheetnames if not s.endswith(("Inputs", "Candidates"))] == \
+        ["Purchasing"] + [p + s for p in prefixes for s in ("Calculation", "Checks")] + \
+        ["RFQ catalogue", "Tables"]
+    for p, rep in zip(prefixes, reports_of(axes_of(c)).values()):
+        ws = wb[p + "Calculation"]
+        last = int(ws.print_area.split("$")[-1])
+        heads = {r: ws.cell(r, 1).value for r in range(5, last + 1)
+                 if ws.cell(r, 1).font.size == 12}
+        expected = ["Move", "Thrust", "Speed"] + (["Life"] if "life_hours" in rep.quantities
+                                                  else []) + \
+            (["Accuracy"] if "positioning_error" in rep.quantities else []) + ["Drive"]
+        assert list(heads.values()) == expected
+        assert {b.id + 1 for b in ws.row_breaks.brk} <= set(heads)
+        assert ws.cell(last, 2).value is not None           # the print ends with a quantity
+        ws = wb[p + "Checks"]
+        assert [ws.cell(5 + k, 2).value for k in range(len(rep.checks))] == \
+            [ck.key for ck in rep.checks]
+        phases = [r for r in range(5, ws.max_row + 1)
+                  if str(ws.cell(r, 1).value).startswith("Phases")]
+        assert phases and phases[0] > 5 + len(rep.checks)
+        area = ws.print_area.split("!")[-1].replace("$", "")
+        last_col = column_index_from_string(area.split(":")[1].rstrip("0123456789"))
+        last_row = int(area.split(":")[1].lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZ"))
+        assert len(ws._charts) == 2
+        for ch in ws._charts:
+            frm, to = ch.anchor._from, ch.anchor.to
+            assert frm.row > phases[0] and to.row <= last_row and to.col <= last_col
+        data = [r for r in range(1, ws.max_row + 1) if ws.cell(r, 1).value == "Chart data"]
+        assert data and data[0] > last_row
+
+
 def test_opens_anywhere_fills_protection_and_charts(tmp_path):
     """What Excel reads differently from LibreOffice: a conditional format's solid fill is its
     background colour (bgColor), no empty workbookProtection element, chart lines not
@@ -1060,9 +1100,12 @@ def pdf_pages(tmp_path, path):
 @pytest.mark.parametrize("name", ALL_CASES)
 def test_the_workbook_prints_in_a_few_clean_pages(tmp_path, name):
     """The LibreOffice print of each example case: every page on the case's paper with its
-    sheet named in the footer; each calculation sheet on one page, Inputs on at most two and
-    Purchasing on at most three; neither Tables nor a hidden sheet printed; 13 pages at most
-    for one axis (it was 16-18) and no '###', 'nan' or over-long number anywhere."""
+    sheet named in the footer; the Calculation on at most two pages, the Checks (with the
+    phase table and the charts) on one, Inputs on at most two and Purchasing on at most
+    three; neither Tables nor a hidden sheet printed; 7 pages at most for one axis (it was
+    10-12 with a sheet per calculation step) and 18 for the three-axis machine (it was 32),
+    without a Candidates sheet (one page more); no section heading left at a page's foot and
+    no '###', 'nan' or over-long number anywhere."""
     import re
     from collections import Counter
     c = case(name)
@@ -1078,16 +1121,17 @@ def test_the_workbook_prints_in_a_few_clean_pages(tmp_path, name):
     wb = load_workbook(path)
     printed = [ws.title for ws in wb.worksheets if ws.sheet_state == "visible"]
     assert set(per_sheet) == set(printed)
+    allowed = {"Inputs": 2, "Purchasing": 3, "Calculation": 2, "Checks": 1}
     for sheet, n in per_sheet.items():
-        allowed = 2 if sheet.endswith("Inputs") else 3 if sheet == "Purchasing" else 1
-        assert n <= allowed, (sheet, n)
+        assert n <= allowed[sheet.split()[-1]], (sheet, n)
     axes = len(c.axes)
-    assert len(pages) <= (13 if axes == 1 else 11 * axes + 1), per_sheet
+    assert len(pages) <= (7 if axes == 1 else 18), per_sheet
     headings = {sec for sec, *_ in __import__("leadscrew.export", fromlist=["x"])
-                .PURCHASE_FIELDS}
+                .PURCHASE_FIELDS} | {"Move", "Thrust", "Speed", "Life", "Nut", "Accuracy",
+                                     "Drive", "Charts"}
     for *_, sheet, page in pages:                  # no section heading left at a page's foot
         lines = [line.strip() for line in page.splitlines() if line.strip()]
-        assert lines[-2] not in headings, (sheet, lines[-2])
+        assert lines[-2] not in headings and lines[-3] not in headings, (sheet, lines[-3:])
     text = "\n".join(t for *_, t in pages)
     bad = re.findall(r"###|\bnan\b|\d\.\d{5}E[+-]|\d{1,3}(?:,\d{3}){2,}\.\d+|\d{4,}\.\d%", text)
     assert not bad, bad[:10]

@@ -11,8 +11,9 @@ what the inputs are and what to do with each quantity and check:
   :func:`leadscrew.sizing.size_axis`.
 * :class:`leadscrew.evaluations.Candidates` evaluates numpy arrays over every screened
   candidate (screw × support pair × spans): :func:`leadscrew.selection.screen`.
-* :class:`leadscrew.cells.Cells` writes the workbook's calculation sheets, each quantity a
-  named cell whose formula is the kernel written with cell names (:mod:`leadscrew.excel`).
+* :class:`leadscrew.cells.Cells` writes the workbook's Calculation sheet (a section for each
+  ``ev.sheet``), each quantity a named cell whose formula is the kernel written with cell
+  names (:mod:`leadscrew.excel`).
 
 All three run the same declaration through the same kernels (:mod:`leadscrew.formula`), so a
 candidate's margins and the workbook's cells are those of the report by construction, and a

@@ -23,10 +23,11 @@ The modules, in the order a workbook is written:
                           defined names, the Tables sheet and its case block
 :mod:`.formats`           number formats of printed values and typed inputs
 :mod:`.inputs`            the input rows (:data:`INPUTS`) and the Inputs sheet
-:mod:`.calculation`       the sheet set of one axis (:class:`AxisSheets`): Phases and
-                          the calculation sheets of :class:`leadscrew.cells.Cells`
-:mod:`.checks`            the Checks sheet
-:mod:`.charts`            the Charts sheet
+:mod:`.calculation`       the sheet set of one axis (:class:`AxisSheets`): the
+                          Calculation sheet, its sections written by
+                          :class:`leadscrew.cells.Cells`, and the phase table
+:mod:`.checks`            the Checks sheet (the checks, then the phase table)
+:mod:`.charts`            the charts at the foot of the Checks sheet
 :mod:`.candidates`        the Candidates sheet
 :mod:`.catalogue`         the hidden RFQ catalogue sheet and its lookups
 :mod:`.purchasing`        the Purchasing sheet (the request for quotation)

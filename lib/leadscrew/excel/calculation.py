@@ -1,10 +1,12 @@
-"""The sheet set of one axis (:class:`AxisSheets`) and its calculation sheets: the Phases
-sheet (move kinematics and the phase table) and the sheets that the one declaration of the
-sizing (:func:`leadscrew.model.declare`) writes through :class:`leadscrew.cells.Cells`.
+"""The sheet set of one axis (:class:`AxisSheets`) and its Calculation sheet: the move's
+kinematics, then the sections that the one declaration of the sizing
+(:func:`leadscrew.model.declare`) writes through :class:`leadscrew.cells.Cells` (Thrust,
+Speed, Life or Nut, Accuracy, Drive), one below the other; and the phase table of the cycle,
+on the Checks sheet under the checks.
 
 Every computed cell is a live formula of the engine's own kernels with the library's value
-stored beside it; the Inputs (:mod:`.inputs`), Checks (:mod:`.checks`), Charts
-(:mod:`.charts`) and Purchasing (:mod:`.purchasing`) sheets are written from the same object.
+stored beside it; the Inputs (:mod:`.inputs`), Checks (:mod:`.checks`, with the charts of
+:mod:`.charts`) and Purchasing (:mod:`.purchasing`) sheets are written from the same object.
 """
 
 import numpy as np
@@ -43,10 +45,10 @@ class AxisSheets:
     ``n(key)`` and ``i("group.field")`` give the defined names of a quantity and an input,
     ``size``/``label`` the Excel expressions of a display unit, ``value_of(key)`` the library's
     SI value of a quantity, ``q`` writes one named quantity row; ``report`` is the design's
-    sizing report and ``names`` the defined names written so far. The Inputs, Checks and Charts
-    sheets are written by :func:`.inputs.write_inputs`, :func:`.checks.write_checks` and
-    :func:`.charts.write_charts` from this object, the calculation sheets by
-    :meth:`write_calculation`.
+    sizing report and ``names`` the defined names written so far. The Inputs and Checks sheets
+    and the charts are written by :func:`.inputs.write_inputs`, :func:`.checks.write_checks`
+    and :func:`.charts.write_charts` from this object, the Calculation sheet and the phase
+    table by :meth:`write_calculation`.
     """
 
     def __init__(self, book, title, prefix, objs, meta):
@@ -253,7 +255,7 @@ class AxisSheets:
         return name
 
     def sub(self, ws, text):
-        """A bold sub-heading row on a quantity sheet."""
+        """A bold sub-heading row in a section of the Calculation sheet."""
         r = ws._next
         put_text(ws.cell(r, 1), text).font = Font(bold=True)
         ws._next += 1

@@ -17,7 +17,7 @@ __all__ = ["checks_sheet", "write_checks"]
 #: the columns of the check table (heading, width); the basis spans the last six columns,
 #: which the phase table under the checks needs (16 in all)
 CHECK_COLUMNS = (("check", 26), ("key", 16), ("value", 13), ("limit", 13), ("unit", 9),
-                 ("margin", 10), ("result", 11), ("governing", 11), ("value SI", 14),
+                 ("margin", 10), ("result", 13), ("governing", 11), ("value SI", 14),
                  ("limit SI", 14), ("basis", 9))
 BASIS_COLUMNS = (11, 16)        # first and last column of a check's basis (K:P, merged)
 FIRST_ROW = 5                   # the first check's row (the Purchasing sheet reads from it)
@@ -98,7 +98,7 @@ def write_checks(ax):
         if vexpr is None or ck.limit is not None and lexpr is None:
             ws.cell(r, 11).value = (ck.source + " (value or limit: library value at export)"
                                     ).strip()
-        ws.cell(r, 11).alignment = Alignment(wrap_text=True, vertical="top")
+        ws.cell(r, 11).alignment = Alignment(wrap_text=True, vertical="top", indent=1)
         for j in range(1, BASIS_COLUMNS[1] + 1):
             ws.cell(r, j).border = THIN
         _merge_basis(ws, r)

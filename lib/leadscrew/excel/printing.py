@@ -13,6 +13,7 @@ __all__ = ["print_setup"]
 #: header and the footer)
 _PAGE_POINTS = {"A4": (595 - 72, 842 - 108), "Letter": (612 - 72, 792 - 108)}
 _ROW_POINTS = 15.0       # a row of no set height
+_READABLE = 60           # [%] the least scale a sheet of pages is printed at by choice
 
 
 def _column_points(ws, letter):
@@ -84,11 +85,12 @@ def _layout(ws, width, rows, height, across, down):
 
 def _tall_orientation(ws, width, rows, height, page_w, page_h):
     """(upright, page-break rows) of a sheet that may take pages, printed to row ``rows``
-    (``height`` points): the orientation that prints it in fewer pages, or at the larger
-    scale in as many."""
+    (``height`` points): the orientation that prints it in fewer pages at a readable scale
+    (:data:`_READABLE` or more), else in fewer pages; at the larger scale in as many."""
     up = _layout(ws, width, rows, height, page_w, page_h)
     side = _layout(ws, width, rows, height, page_h + 36, page_w - 36)
-    upright = (up[0], -up[2]) <= (side[0], -side[2])
+    rank = lambda pages, _, percent: (percent < _READABLE, pages, -percent)  # noqa: E731
+    upright = rank(*up) <= rank(*side)
     return upright, (up if upright else side)[1]
 
 
