@@ -252,6 +252,8 @@ class AxisSheets:
         ws.cell(r, 7).font = Font(color="777777", size=8)
         for j in range(1, 8):
             ws.cell(r, j).border = THIN
+            if j > 1:                # level with the first line of a wrapped description
+                ws.cell(r, j).alignment = Alignment(vertical="top")
         return name
 
     def sub(self, ws, text):

@@ -60,7 +60,7 @@ def write_checks(ax):
     put = ax.book.put
     for ck in ax.report.checks:
         vexpr, lexpr = ax.cells.checks.get(ck.key, (None, None))
-        put_text(ws.cell(r, 1), ck.name)
+        put_text(ws.cell(r, 1), ck.name).alignment = Alignment(wrap_text=True, vertical="top")
         put_text(ws.cell(r, 2), ck.key)
         vs, ls = ws.cell(r, 9), ws.cell(r, 10)
         vs.value = "=" + vexpr.text if vexpr is not None else ck.value
@@ -101,6 +101,8 @@ def write_checks(ax):
         ws.cell(r, 11).alignment = Alignment(wrap_text=True, vertical="top", indent=1)
         for j in range(1, BASIS_COLUMNS[1] + 1):
             ws.cell(r, j).border = THIN
+            if 1 < j < BASIS_COLUMNS[0]:     # level with the first line of a wrapped name
+                ws.cell(r, j).alignment = Alignment(vertical="top")
         _merge_basis(ws, r)
         r += 1
     last = r - 1
