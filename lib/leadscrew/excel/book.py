@@ -20,6 +20,7 @@ from ..accuracy import STANDARD_ALIASES, accuracy_classes, accuracy_table
 from ..backlash import preload_methods
 from ..data import materials, table as _table
 from ..errors import InputError
+from ..formula import Expr
 from ..life import EQUIVALENT_LOAD_METHODS
 from ..motion import ORIENTATIONS
 from ..sizing import FORMS, SCREW_KINDS
@@ -67,9 +68,15 @@ def put_number_or_text(cell, value):
 UNKNOWN = object()
 
 
-def put_formula(book, cell, text, value):
-    """Write the formula ``text`` into ``cell`` with the library's ``value`` of it."""
-    cell.value = text
+def put_formula(book, cell, formula, value=UNKNOWN):
+    """Write ``formula`` into ``cell`` with the library's ``value`` of it: formula text (or a
+    constant), or an expression of the formula algebra (:class:`leadscrew.formula.Expr`,
+    written as ``=`` and its text, with its own value unless ``value`` is given)."""
+    if isinstance(formula, Expr):
+        if value is UNKNOWN and formula.value is not None:
+            value = formula.value
+        formula = "=" + formula.text
+    cell.value = formula
     book.put(cell, value)
     return cell
 

@@ -17,7 +17,7 @@ from openpyxl.utils import get_column_letter
 from ..accuracy import STANDARD_ALIASES, accuracy_table, class_hits
 from ..cells import Cells
 from ..errors import InputError
-from ..formula import Expr, excel_number, where
+from ..formula import Expr, excel_number, given, lookup, where
 from ..model import declare
 from ..motion import (PHASE_NAMES, cycles_dwell, move_time, peak_speed, phase_force,
                       phase_max_speed, ramp_acceleration, ramp_distance, ramp_time,
@@ -72,15 +72,24 @@ class AxisSheets:
         name = f"{self.prefix} {title}" if self.prefix else title
         return self.book.wb.create_sheet(name)
 
+    def _unit_entry(self, table, kind, value):
+        """The entry of the Tables sheet's unit ``table`` for ``kind`` in the case's units (the
+        units cell): a two-way lookup."""
+        return lookup(Expr(table), Expr.wrap(kind), Expr("unit_kinds"), Expr(self.n("units")),
+                      Expr("unit_systems"), value=value)
+
+    def size_expr(self, kind):
+        """The size of one display unit of ``kind`` (an expression, with its value)."""
+        return self._unit_entry("unit_sizes", kind, self.unit_size(kind))
+
     def size(self, kind):
-        """Excel expression of the size of one display unit of ``kind``."""
-        return (f"INDEX(unit_sizes,MATCH(\"{kind}\",unit_kinds,0),"
-                f"MATCH({self.n('units')},unit_systems,0))")
+        """Excel expression of the size of one display unit of ``kind`` (its text)."""
+        return self.size_expr(kind).text
 
     def label(self, kind):
-        """Excel formula of the display-unit label of ``kind`` (follows the units cell)."""
-        return ('=""&' + f"INDEX(unit_labels,MATCH(\"{kind}\",unit_kinds,0),"
-                f"MATCH({self.n('units')},unit_systems,0))")
+        """Excel formula of the display-unit label of ``kind`` (follows the units cell; ``""&``
+        makes a blank label text, not 0)."""
+        return '=""&' + self._unit_entry("unit_labels", kind, None).text
 
     def unit_size(self, kind):
         """The size of one display unit of ``kind`` as the Tables sheet holds it."""
@@ -242,8 +251,9 @@ class AxisSheets:
         else:
             put_text(ws.cell(r, 4), EXTRA_KINDS[kind][0] if kind in EXTRA_KINDS
                      else UNIT_SYSTEMS["SI"].label(kind))
+            si = Expr(f"C{r}")
             d = put_formula(self.book, ws.cell(r, 5),
-                            f'=IF(ISNUMBER(C{r}),C{r}/{self.size(kind)},C{r})',
+                            where(Expr(f"ISNUMBER({si.text})"), si / self.size_expr(kind), si),
                             UNKNOWN if value is UNKNOWN else self.display(value, kind))
             d.number_format = display_format(d.value if value is UNKNOWN else
                                              self.display(value, kind), kind)
@@ -290,11 +300,10 @@ class AxisSheets:
         i = self.i
         E = lambda key: Expr(self.names[key])    # noqa: E731
         I = lambda key: Expr(i(key))             # noqa: E731
-        self.q(ws, "move_acceleration", "=" + where(
-            Expr(f'{i("profile.ramp_time")}<>""'),
-            ramp_acceleration.expr(speed=I("profile.speed"),
-                                        ramp_time=I("profile.ramp_time")),
-            I("profile.acceleration")).text, "acceleration",
+        self.q(ws, "move_acceleration", where(
+            given(I("profile.ramp_time")),
+            ramp_acceleration.expr(speed=I("profile.speed"), ramp_time=I("profile.ramp_time")),
+            I("profile.acceleration")), "acceleration",
             "acceleration used (given, or feed speed / ramp time)")
         self.q(ws, "move_peak_speed", peak_speed.excel(
             speed=i("profile.speed"), acceleration=E("move_acceleration"),
@@ -308,15 +317,17 @@ class AxisSheets:
         self.q(ws, "move_time", move_time.excel(ramp_time=E("move_ramp_time"),
                                                 run_time=E("move_run_time")), "time",
                "time of one move")
-        self.q(ws, "move_dwell", "=" + where(
-            Expr(f'{i("profile.cycles_per_hour")}<>""'),
+        self.q(ws, "move_dwell", where(
+            given(I("profile.cycles_per_hour")),
             cycles_dwell.expr(cycles_per_hour=I("profile.cycles_per_hour"),
-                                   move_time=E("move_time")),
-            I("profile.dwell")).text, "time",
+                              move_time=E("move_time")),
+            I("profile.dwell")), "time",
             "dwell used at each end (given, or what the cycles per hour leave)")
-        self.q(ws, "axis_angle", f'=IF({i("axis.orientation")}="inclined",{i("axis.incline")},'
-               f'INDEX(orientation_deg,MATCH({i("axis.orientation")},orientations,0))*'
-               f'{excel_number(deg)})', "angle", "inclination of the outbound direction")
+        orientation = I("axis.orientation")
+        self.q(ws, "axis_angle", where(
+            orientation == "inclined", I("axis.incline"),
+            lookup(Expr("orientation_deg"), orientation, Expr("orientations")) * deg),
+            "angle", "inclination of the outbound direction")
 
     def _write_phase_table(self, ws, top):
         """The phase table of the round trip on ``ws`` from row ``top``: a heading, the column
@@ -360,7 +371,7 @@ class AxisSheets:
             ws.cell(r, 2, direction)
             time = {"accelerate": ta, "run": tr, "decelerate": ta,
                     "dwell": E("move_dwell")}[step]
-            ws.cell(r, 3, "=" + time.text)
+            put_formula(self.book, ws.cell(r, 3), time)
             if step == "run":
                 ws.cell(r, 4, run_distance.excel(peak_speed=Vp, run_time=tr))
             elif step == "dwell":
@@ -372,7 +383,7 @@ class AxisSheets:
             ws.cell(r, 5, signed.excel(sign=excel_number(sign * v0), value=Vp))
             ws.cell(r, 6, signed.excel(sign=excel_number(sign * v1), value=Vp))
             ws.cell(r, 7, signed.excel(sign=excel_number(sign * acc), value=a))
-            ws.cell(r, 8, "=" + I(f"axis.external {pname}").text)
+            put_formula(self.book, ws.cell(r, 8), I(f"axis.external {pname}"))
             ws.cell(r, 9, phase_force.excel(
                 mass=I("axis.mass"), acceleration=c("acc"), angle=E("axis_angle"),
                 direction=c("direction"), friction=I("axis.friction"),

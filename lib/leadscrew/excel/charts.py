@@ -72,11 +72,11 @@ def _write_chart_data(ax, ws, row):
     (in the sheet's own column widths)."""
     E = lambda key: Expr(ax.names[key])    # noqa: E731
     I = lambda key: Expr(ax.i(key))        # noqa: E731
-    lsize, fsize, wsize = (Expr(ax.size(k)) for k in ("length", "force", "speed"))
+    lsize, fsize, wsize = (ax.size_expr(k) for k in ("length", "force", "speed"))
     write_header(ws, row, ["buckling length", "permissible load", "operating length",
                            "peak force", "", "span", "permissible speed", "operating span",
                            "max screw speed"])
-    put = lambda cell, value: put_formula(ax.book, cell, cell.value, value)  # noqa: E731
+    put = lambda r, c, expr, value: put_formula(ax.book, ws.cell(r, c), expr, value)  # noqa
     v = ax.value_of
     inst, s = ax.inst, ax.screw
     for j, kind in ((1, "length"), (2, "force"), (3, "length"), (4, "force"), (6, "length"),
@@ -86,18 +86,16 @@ def _write_chart_data(ax, ws, row):
     for k, f in enumerate(FACTORS):
         r = first + k
         length = I("installation.buckling_length") * f
-        put(ws.cell(r, 1, "=" + (length / lsize).text),
-            ax.display(inst.buckling_length * f, "length"))
-        put(ws.cell(r, 2, "=" + (permissible_column_load.expr(
+        put(r, 1, length / lsize, ax.display(inst.buckling_length * f, "length"))
+        put(r, 2, permissible_column_load.expr(
             constant=E("buckling_constant"), factor=E("fixity_buckling"),
             root_diameter=I("screw.root_diameter"), length=length,
-            safety_factor=I("installation.buckling_safety")) / fsize).text),
+            safety_factor=I("installation.buckling_safety")) / fsize,
             ax.display(permissible_column_load(
                 v("buckling_constant"), v("fixity_buckling"), s.root_diameter,
                 inst.buckling_length * f, inst.buckling_safety), "force"))
         span = I("installation.speed_span") * f
-        put(ws.cell(r, 6, "=" + (span / lsize).text),
-            ax.display(inst.speed_span * f, "length"))
+        put(r, 6, span / lsize, ax.display(inst.speed_span * f, "length"))
         critical = whirl.expr(constant=E("speed_constant"),
                               factor=E("fixity_critical_speed"),
                               root_diameter=I("screw.root_diameter"), length=span)
@@ -111,15 +109,12 @@ def _write_chart_data(ax, ws, row):
         else:
             perm = allowable.expr(critical=critical, margin=I("installation.speed_margin"))
             value = allowable(nc, inst.speed_margin)
-        put(ws.cell(r, 7, "=" + (perm / wsize).text), ax.display(float(value), "speed"))
-    put(ws.cell(first, 3, "=" + (I("installation.buckling_length") / lsize).text),
+        put(r, 7, perm / wsize, ax.display(float(value), "speed"))
+    put(first, 3, I("installation.buckling_length") / lsize,
         ax.display(inst.buckling_length, "length"))
-    put(ws.cell(first, 4, "=" + (E("peak_force") / fsize).text),
-        ax.display(v("peak_force"), "force"))
-    put(ws.cell(first, 8, "=" + (I("installation.speed_span") / lsize).text),
-        ax.display(inst.speed_span, "length"))
-    put(ws.cell(first, 9, "=" + (E("max_screw_speed") / wsize).text),
-        ax.display(v("max_screw_speed"), "speed"))
+    put(first, 4, E("peak_force") / fsize, ax.display(v("peak_force"), "force"))
+    put(first, 8, I("installation.speed_span") / lsize, ax.display(inst.speed_span, "length"))
+    put(first, 9, E("max_screw_speed") / wsize, ax.display(v("max_screw_speed"), "speed"))
     last = first + len(FACTORS) - 1
     for j in (1, 2, 6, 7, 3, 4, 8, 9):      # one format per column, by its largest value
         rows = range(first, last + 1) if j in (1, 2, 6, 7) else (first,)

@@ -7,6 +7,7 @@ from openpyxl.formatting.rule import FormulaRule
 from openpyxl.styles import Alignment, Font
 from openpyxl.utils import get_column_letter
 
+from ..formula import Expr, lookup, where
 from ..margins import margin_above, margin_below
 from .book import (GOV_DXF, GREEN_DXF, RED_DXF, SCI, THIN, UNKNOWN, cell_ref, put_formula,
                    put_text, write_header, write_title)
@@ -57,35 +58,32 @@ def write_checks(ax):
     first = r
     gov_range = f"$F${first}:$F${first + len(ax.report.checks) - 1}"
     gov = ax.report.governing
-    put = ax.book.put
     for ck in ax.report.checks:
         vexpr, lexpr = ax.cells.checks.get(ck.key, (None, None))
         put_text(ws.cell(r, 1), ck.name).alignment = Alignment(wrap_text=True, vertical="top")
         put_text(ws.cell(r, 2), ck.key)
         vs, ls = ws.cell(r, 9), ws.cell(r, 10)
-        vs.value = "=" + vexpr.text if vexpr is not None else ck.value
+        # the live value and limit (the library's number where the calculation kept none)
+        put_formula(ax.book, vs, ck.value if vexpr is None else vexpr, ck.value)
         if ck.limit is not None:
-            ls.value = "=" + lexpr.text if lexpr is not None else ck.limit
+            put_formula(ax.book, ls, ck.limit if lexpr is None else lexpr, ck.limit)
         vs.number_format = ls.number_format = SCI
-        put(vs, ck.value)                        # the library's value and its format
         vs.number_format = display_format(ck.value)
         ls.number_format = display_format(ck.limit)
-        if ck.limit is not None:
-            put(ls, ck.limit)
-        size = ax.size(ck.kind)
+        size = ax.size_expr(ck.kind)
         value = ax.display(ck.value, ck.kind)
-        put_formula(ax.book, ws.cell(r, 3), f"=I{r}/{size}", value).number_format = \
+        put_formula(ax.book, ws.cell(r, 3), Expr(f"I{r}") / size, value).number_format = \
             display_format(value)
         if ck.limit is not None:
             limit = ax.display(ck.limit, ck.kind)
-            put_formula(ax.book, ws.cell(r, 4), f"=J{r}/{size}", limit).number_format = \
+            put_formula(ax.book, ws.cell(r, 4), Expr(f"J{r}") / size, limit).number_format = \
                 display_format(limit)
             kern = margin_below if ck.sense == "max" else margin_above
             m = put_formula(ax.book, ws.cell(r, 6), kern.excel(value=f"I{r}", limit=f"J{r}"),
                             ck.margin)
             m.number_format = percent_format(ck.margin)
             ax.book.name(ax.n(f"margin_{ck.key}"), cell_ref(ws.title, "F", r))
-            put_formula(ax.book, ws.cell(r, 7), f'=IF(F{r}>=0,"pass","FAIL")',
+            put_formula(ax.book, ws.cell(r, 7), where(Expr(f"F{r}") >= 0, "pass", "FAIL"),
                         "pass" if ck.passed else "FAIL")
             # one governing row: the first of the least margins (margins.governing_index)
             put_formula(ax.book, ws.cell(r, 8),
@@ -109,7 +107,7 @@ def write_checks(ax):
     rng = f"$F${first}:$F${last}"
     put_text(ws.cell(r + 1, 1), "governing check").font = Font(bold=True)
     g = put_formula(ax.book, ws.cell(r + 1, 2),
-                    f"=INDEX($B${first}:$B${last},MATCH(MIN({rng}),{rng},0))",
+                    lookup(Expr(f"$B${first}:$B${last}"), Expr(f"MIN({rng})"), Expr(rng)),
                     gov.key if gov else UNKNOWN)
     g.font = Font(bold=True)
     ax.book.name(ax.n("governing"), cell_ref(ws.title, "B", r + 1))
