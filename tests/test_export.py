@@ -982,6 +982,18 @@ def test_axis_names_that_differ_only_in_case_are_refused(tmp_path):
     assert not (tmp_path / "clash.xlsx").exists()
 
 
+def test_an_axis_name_fits_its_sheet_names(tmp_path):
+    """An axis name of 19 characters gives the sheet 'name Calculation' of 31, Excel's
+    longest; one of 20 is refused before anything is written."""
+    design = case("machine_xyz").axes["X"].design
+    long = "A" * 19
+    wb = load_workbook(export_axes(tmp_path / "long.xlsx", {long: design, "B": design}))
+    assert f"{long} Calculation" in wb.sheetnames and len(f"{long} Calculation") == 31
+    with pytest.raises(InputError, match="19 characters"):
+        export_axes(tmp_path / "longer.xlsx", {long + "A": design, "B": design})
+    assert not (tmp_path / "longer.xlsx").exists()
+
+
 # ---------------------------------------------------------------------------------- print
 def xml_of(path, part):
     import zipfile

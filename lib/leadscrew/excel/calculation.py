@@ -67,10 +67,13 @@ class AxisSheets:
         """The defined name of ``key`` on this axis (prefixed with the axis in a machine)."""
         return f"{self.prefix}_{key}" if self.prefix else key
 
+    def sheet_name(self, title):
+        """The name of this axis's sheet ``title`` (prefixed with the axis in a machine)."""
+        return f"{self.prefix} {title}" if self.prefix else title
+
     def sheet(self, title):
-        """A new sheet of this axis (its title prefixed with the axis in a machine)."""
-        name = f"{self.prefix} {title}" if self.prefix else title
-        return self.book.wb.create_sheet(name)
+        """A new sheet of this axis, named by :meth:`sheet_name`."""
+        return self.book.wb.create_sheet(self.sheet_name(title))
 
     def _unit_entry(self, table, kind, value):
         """The entry of the Tables sheet's unit ``table`` for ``kind`` in the case's units (the
@@ -285,7 +288,8 @@ class AxisSheets:
         phase table of the cycle, under the checks on the Checks sheet
         (:func:`.checks.checks_sheet`), where the declaration adds the cycle time."""
         ws = self.qsheet("Move", "The kinematics of one move; the axial force, speed and "
-                         "torque of each phase are in the phase table on the Checks sheet")
+                         "torque of each phase are in the phase table on the sheet "
+                         f"{self.sheet_name('Checks')}")
         self._write_move(ws)
         checks = checks_sheet(self)
         self._write_phase_table(checks, checks._next)
@@ -340,7 +344,7 @@ class AxisSheets:
         put_text(ws.cell(top, 1), "Phases: the round trip").font = SECTION_FONT
         ws.row_dimensions[top].height = 18
         note_row(ws, top + 1, "The axial force, speed and torque of each phase (SI units), "
-                 "from the move's kinematics on the Calculation sheet", 11)
+                 f"from the move's kinematics on the sheet {self.calc_ws.title}", 11)
         r0 = top + 2
         cols = ["phase", "direction", "time [s]", "distance [m]", "speed start [m/s]",
                 "speed end [m/s]", "acceleration [m/s²]", "process force [N]",

@@ -202,7 +202,7 @@ def read_case(path):
     each axis' [selection] (not shown for editing) as exported. The display units are those of
     the (first) Inputs sheet when it shows 'metric' or 'inch', else the case's.
     A profile comes back as its case gave it: the Inputs sheet has an acceleration and a ramp
-    time row, the case's own one filled in (the Phases sheet's ``move_acceleration`` is the
+    time row, the case's own one filled in (the Calculation sheet's ``move_acceleration`` is the
     acceleration used), so a ``ramp_time`` stays a ramp time; both filled in is an error. Likewise
     ``cycles_per_hour`` is an optional input next to the dwell (``move_dwell`` the dwell used),
     so a profile given by its cycle rate comes back as that rate, not as a computed dwell.
