@@ -52,7 +52,8 @@ def _merge_basis(ws, row):
 def write_checks(ax):
     """The check table on the axis's Checks sheet (:func:`checks_sheet`), from the checks the
     Calculation sheet kept (``ax.cells.checks``); names ``margin_<key>``, ``governing`` and
-    ``passed``. The sheet's print area: the checks and the phase table under them."""
+    ``passed``. The sheet's print area: the checks and the phase table under them (the
+    charts, written next, extend it: :func:`.charts.write_charts`)."""
     ws = ax.checks_ws
     r = FIRST_ROW
     first = r
