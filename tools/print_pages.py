@@ -6,6 +6,7 @@ Candidates sheet).
     python tools/print_pages.py                    # every case in data/cases/
     python tools/print_pages.py thk_transfer       # some of them
     python tools/print_pages.py --keep out/print   # keep the .xlsx and .pdf files there
+    python tools/print_pages.py --fill             # and how full each page is
 
 Needs ``soffice``, ``pdfinfo`` and ``pdftotext``; each conversion runs with a private
 LibreOffice profile in a temporary folder.
@@ -47,28 +48,48 @@ def page_sheets(pdf):
     return sheets
 
 
+def page_fill(pdf, margin=50):
+    """How far down each page of ``pdf`` its text reaches [%], between the header and the
+    footer (``margin`` points from the top and the bottom edge)."""
+    boxes = subprocess.run(["pdftotext", "-bbox", str(pdf), "-"], capture_output=True,
+                           text=True, check=True).stdout
+    fill = []
+    for page in boxes.split("<page ")[1:]:
+        height = float(re.search(r'height="([\d.]+)"', page).group(1))
+        ys = [float(y) for y in re.findall(r'yMax="([\d.]+)"', page)]
+        body = [y for y in ys if margin < y < height - margin]
+        fill.append(round(100 * (max(body) - margin) / (height - 2 * margin)) if body else 0)
+    return fill
+
+
 def count_case(name, folder):
-    """(pages, {sheet: pages}) of the example case ``name``'s workbook."""
+    """(pages, {sheet: pages}, [fill of each page, %]) of the example case ``name``'s
+    workbook."""
     xlsx = pathlib.Path(folder) / f"{name}.xlsx"
     subprocess.run([sys.executable, "-m", "leadscrew", "export", str(CASES / f"{name}.toml"),
                     "-o", str(xlsx), "--force"], check=True, capture_output=True, timeout=300)
-    sheets = page_sheets(to_pdf(xlsx, folder))
-    return len(sheets), collections.Counter(sheets)
+    pdf = to_pdf(xlsx, folder)
+    sheets = page_sheets(pdf)
+    return len(sheets), collections.Counter(sheets), page_fill(pdf)
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("cases", nargs="*", help="case names (default: every example case)")
     parser.add_argument("--keep", help="folder to keep the workbooks and PDFs in")
+    parser.add_argument("--fill", action="store_true",
+                        help="also print how far down each page its text reaches")
     args = parser.parse_args(argv)
     names = args.cases or sorted(p.stem for p in CASES.glob("*.toml"))
     with tempfile.TemporaryDirectory() as tmp:
         folder = pathlib.Path(args.keep or tmp)
         folder.mkdir(parents=True, exist_ok=True)
         for name in names:
-            total, per_sheet = count_case(name, folder)
+            total, per_sheet, fill = count_case(name, folder)
             sheets = ", ".join(f"{sheet}: {n}" for sheet, n in per_sheet.items())
             print(f"{name}: {total} pages ({sheets})")
+            if args.fill:
+                print("  page fill %: " + " ".join(map(str, fill)))
             sys.stdout.flush()
 
 
