@@ -78,9 +78,24 @@ def _layout(ws, width, rows, height, across, down):
     capacity = 0.97 * down * 100 / percent
     blocks = getattr(ws, "_blocks", None) or []
     if blocks:
-        breaks = _page_breaks(ws, blocks, capacity, rows)
+        breaks = _balanced_breaks(ws, blocks, capacity, rows)
         return len(breaks) + 1, breaks, percent
     return max(1, math.ceil(height / capacity)), [], percent
+
+
+def _balanced_breaks(ws, blocks, capacity, rows):
+    """The page breaks of :func:`_page_breaks` for the least page height that needs no more
+    pages than a full page does: the pages filled evenly, the last one not left mostly empty
+    (a bisection on the height, to a point)."""
+    breaks = _page_breaks(ws, blocks, capacity, rows)
+    low, high = 0.0, capacity
+    while high - low > 1:
+        mid = (low + high) / 2
+        if len(_page_breaks(ws, blocks, mid, rows)) > len(breaks):
+            low = mid
+        else:
+            high = mid
+    return _page_breaks(ws, blocks, high, rows)
 
 
 def _tall_orientation(ws, width, rows, height, page_w, page_h):
