@@ -62,6 +62,8 @@ class AxisSheets:
         self.names = {}          # key -> defined name of the SI cell
         self.ball = self.screw.kind == "ball"
         self._extra = None       # the library's intermediate values (value_of)
+        self.calc_ws = None      # the Calculation sheet (calculation_sheet)
+        self.checks_ws = None    # the Checks sheet (.checks.checks_sheet)
 
     def n(self, key):
         """The defined name of ``key`` on this axis (prefixed with the axis in a machine)."""
@@ -200,7 +202,7 @@ class AxisSheets:
     def calculation_sheet(self):
         """The axis's Calculation sheet, made at the first call: its title, the column
         headings in row 4 and the rows that :meth:`qsheet` and :meth:`q` write from row 5."""
-        ws = getattr(self, "calc_ws", None)
+        ws = self.calc_ws
         if ws is None:
             ws = self.calc_ws = self.sheet("Calculation")
             write_title(ws, f"Calculation: {self.heading}", "Every quantity of the sizing, "
