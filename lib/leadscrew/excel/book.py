@@ -20,6 +20,7 @@ from ..accuracy import STANDARD_ALIASES, accuracy_classes, accuracy_table
 from ..backlash import preload_methods
 from ..data import materials, table as _table
 from ..errors import InputError
+from ..formula import Expr
 from ..life import EQUIVALENT_LOAD_METHODS
 from ..motion import ORIENTATIONS
 from ..sizing import FORMS, SCREW_KINDS
@@ -39,6 +40,7 @@ RED_DXF = PatternFill("solid", fgColor="FFF4C2C2", bgColor="FFF4C2C2")
 GOV_DXF = PatternFill("solid", fgColor="FFFFD966", bgColor="FFFFD966")
 YELLOW_DXF = PatternFill("solid", fgColor="FFFFF9C4", bgColor="FFFFF9C4")
 HEAD_FONT = Font(bold=True, color="FFFFFF")
+SECTION_FONT = Font(bold=True, size=12, color="1F4E79")     # a section's heading on a sheet
 THIN = Border(bottom=Side(style="thin", color="BBBBBB"))
 SCI = "0.00000E+00"   # a first format some cells get before their value's own
 
@@ -66,9 +68,15 @@ def put_number_or_text(cell, value):
 UNKNOWN = object()
 
 
-def put_formula(book, cell, text, value):
-    """Write the formula ``text`` into ``cell`` with the library's ``value`` of it."""
-    cell.value = text
+def put_formula(book, cell, formula, value=UNKNOWN):
+    """Write ``formula`` into ``cell`` with the library's ``value`` of it: formula text (or a
+    constant), or an expression of the formula algebra (:class:`leadscrew.formula.Expr`,
+    written as ``=`` and its text, with its own value unless ``value`` is given)."""
+    if isinstance(formula, Expr):
+        if value is UNKNOWN and formula.value is not None:
+            value = formula.value
+        formula = "=" + formula.text
+    cell.value = formula
     book.put(cell, value)
     return cell
 
@@ -98,6 +106,16 @@ def write_title(ws, text, sub=""):
     put_text(ws["A1"], text).font = Font(bold=True, size=14)
     if sub:
         put_text(ws["A2"], sub).font = Font(italic=True, color="555555")
+
+
+def note_row(ws, row, text, last_col):
+    """A line of explanation in italics at ``row``, across columns A to ``last_col`` (merged,
+    wrapped: :func:`.printing.print_setup` gives the row the height of its lines)."""
+    c = put_text(ws.cell(row, 1), text)
+    c.font = Font(italic=True, color="555555")
+    c.alignment = Alignment(wrap_text=True, vertical="top")
+    ws.merge_cells(start_row=row, start_column=1, end_row=row, end_column=last_col)
+    return c
 
 
 class Book:

@@ -1,10 +1,12 @@
-"""The sheet set of one axis (:class:`AxisSheets`) and its calculation sheets: the Phases
-sheet (move kinematics and the phase table) and the sheets that the one declaration of the
-sizing (:func:`leadscrew.model.declare`) writes through :class:`leadscrew.cells.Cells`.
+"""The sheet set of one axis (:class:`AxisSheets`) and its Calculation sheet: the move's
+kinematics, then the sections that the one declaration of the sizing
+(:func:`leadscrew.model.declare`) writes through :class:`leadscrew.cells.Cells` (Thrust,
+Speed, Life or Nut, Accuracy, Drive), one below the other; and the phase table of the cycle,
+on the Checks sheet under the checks.
 
 Every computed cell is a live formula of the engine's own kernels with the library's value
-stored beside it; the Inputs (:mod:`.inputs`), Checks (:mod:`.checks`), Charts
-(:mod:`.charts`) and Purchasing (:mod:`.purchasing`) sheets are written from the same object.
+stored beside it; the Inputs (:mod:`.inputs`), Checks (:mod:`.checks`, with the charts of
+:mod:`.charts`) and Purchasing (:mod:`.purchasing`) sheets are written from the same object.
 """
 
 import numpy as np
@@ -15,18 +17,24 @@ from openpyxl.utils import get_column_letter
 from ..accuracy import STANDARD_ALIASES, accuracy_table, class_hits
 from ..cells import Cells
 from ..errors import InputError
-from ..formula import Expr, excel_number, where
+from ..formula import Expr, given, lookup, where
 from ..model import declare
 from ..motion import (cycles_dwell, move_time, peak_speed, phase_force, phase_max_speed,
                       ramp_acceleration, ramp_time, round_trip, run_time)
 from ..sizing import size_axis
 from ..units import UNIT_SYSTEMS, deg, unit_system
-from .book import (EXTRA_KINDS, HEAD, HEAD_FONT, THIN, UNKNOWN, cell_ref, put_formula,
-                   put_text, write_header, write_title)
+from .book import (EXTRA_KINDS, HEAD, HEAD_FONT, SECTION_FONT, THIN, UNKNOWN, cell_ref,
+                   note_row, put_formula, put_text, write_header, write_title)
+from .checks import checks_sheet
 from .formats import display_format, sig_format
 from .inputs import input_name
 
-__all__ = ["AxisSheets"]
+__all__ = ["AxisSheets", "CALC_COLUMNS"]
+
+#: the columns of the Calculation sheet (heading, width); the last, the formula text, is not
+#: printed
+CALC_COLUMNS = (("quantity", 48), ("key", 26), ("SI value", 14), ("SI unit", 9),
+                ("value", 14), ("unit", 9), ("formula", 60))
 
 
 class AxisSheets:
@@ -36,10 +44,10 @@ class AxisSheets:
     ``n(key)`` and ``i("group.field")`` give the defined names of a quantity and an input,
     ``size``/``label`` the Excel expressions of a display unit, ``value_of(key)`` the library's
     SI value of a quantity, ``q`` writes one named quantity row; ``report`` is the design's
-    sizing report and ``names`` the defined names written so far. The Inputs, Checks and Charts
-    sheets are written by :func:`.inputs.write_inputs`, :func:`.checks.write_checks` and
-    :func:`.charts.write_charts` from this object, the calculation sheets by
-    :meth:`write_calculation`.
+    sizing report and ``names`` the defined names written so far. The Inputs and Checks sheets
+    and the charts are written by :func:`.inputs.write_inputs`, :func:`.checks.write_checks`
+    and :func:`.charts.write_charts` from this object, the Calculation sheet and the phase
+    table by :meth:`write_calculation`.
     """
 
     def __init__(self, book, title, prefix, objs, meta):
@@ -53,25 +61,39 @@ class AxisSheets:
         self.names = {}          # key -> defined name of the SI cell
         self.ball = self.screw.kind == "ball"
         self._extra = None       # the library's intermediate values (value_of)
+        self.calc_ws = None      # the Calculation sheet (calculation_sheet)
+        self.checks_ws = None    # the Checks sheet (.checks.checks_sheet)
 
     def n(self, key):
         """The defined name of ``key`` on this axis (prefixed with the axis in a machine)."""
         return f"{self.prefix}_{key}" if self.prefix else key
 
+    def sheet_name(self, title):
+        """The name of this axis's sheet ``title`` (prefixed with the axis in a machine)."""
+        return f"{self.prefix} {title}" if self.prefix else title
+
     def sheet(self, title):
-        """A new sheet of this axis (its title prefixed with the axis in a machine)."""
-        name = f"{self.prefix} {title}" if self.prefix else title
-        return self.book.wb.create_sheet(name)
+        """A new sheet of this axis, named by :meth:`sheet_name`."""
+        return self.book.wb.create_sheet(self.sheet_name(title))
+
+    def _unit_entry(self, table, kind, value):
+        """The entry of the Tables sheet's unit ``table`` for ``kind`` in the case's units (the
+        units cell): a two-way lookup."""
+        return lookup(Expr(table), Expr.wrap(kind), Expr("unit_kinds"), Expr(self.n("units")),
+                      Expr("unit_systems"), value=value)
+
+    def size_expr(self, kind):
+        """The size of one display unit of ``kind`` (an expression, with its value)."""
+        return self._unit_entry("unit_sizes", kind, self.unit_size(kind))
 
     def size(self, kind):
-        """Excel expression of the size of one display unit of ``kind``."""
-        return (f"INDEX(unit_sizes,MATCH(\"{kind}\",unit_kinds,0),"
-                f"MATCH({self.n('units')},unit_systems,0))")
+        """Excel expression of the size of one display unit of ``kind`` (its text)."""
+        return self.size_expr(kind).text
 
     def label(self, kind):
-        """Excel formula of the display-unit label of ``kind`` (follows the units cell)."""
-        return ('=""&' + f"INDEX(unit_labels,MATCH(\"{kind}\",unit_kinds,0),"
-                f"MATCH({self.n('units')},unit_systems,0))")
+        """Excel formula of the display-unit label of ``kind`` (follows the units cell; ``""&``
+        makes a blank label text, not 0)."""
+        return '=""&' + self._unit_entry("unit_labels", kind, None).text
 
     def unit_size(self, kind):
         """The size of one display unit of ``kind`` as the Tables sheet holds it."""
@@ -175,15 +197,38 @@ class AxisSheets:
         group, field = key.split(".")
         return self.n(input_name(group, field))
 
-    # -- quantity sheets
+    # -- the Calculation sheet
+    def calculation_sheet(self):
+        """The axis's Calculation sheet, made at the first call: its title, the column
+        headings in row 4 and the rows that :meth:`qsheet` and :meth:`q` write from row 5."""
+        ws = self.calc_ws
+        if ws is None:
+            ws = self.calc_ws = self.sheet("Calculation")
+            write_title(ws, f"Calculation: {self.heading}", "Every quantity of the sizing, "
+                        "section by section: the SI value (the named cell the formulas use) "
+                        "and the value in display units")
+            write_header(ws, 4, [t for t, _ in CALC_COLUMNS], [w for _, w in CALC_COLUMNS])
+            ws.freeze_panes = "A5"
+            ws._next = 5
+            ws._blocks = []
+        return ws
+
     def qsheet(self, title, sub):
-        """A new quantity sheet: title, headings, and rows written by :meth:`q` from row 5."""
-        ws = self.sheet(title)
-        write_title(ws, f"{title}: {self.heading}", sub)
-        write_header(ws, 4, ["quantity", "key", "SI value", "SI unit", "value", "unit", "formula"],
-                     [40, 26, 16, 10, 18, 10, 60])
-        ws.freeze_panes = "A5"
-        ws._next = 5
+        """Start the section ``title`` of the Calculation sheet (its heading, the line ``sub``
+        under it, a blank row above all but the first) and return the sheet, for :meth:`q`
+        to write the section's rows. A printed page may break before a section, never inside
+        one (``ws._blocks``, :func:`.printing.print_setup`)."""
+        ws = self.calculation_sheet()
+        if ws._blocks:
+            ws._next += 1
+        r = ws._next
+        ws._blocks.append(r)
+        put_text(ws.cell(r, 1), title).font = SECTION_FONT
+        ws.row_dimensions[r].height = 18
+        ws._next = r + 1
+        if sub:
+            note_row(ws, ws._next, sub, len(CALC_COLUMNS) - 1)
+            ws._next += 1
         return ws
 
     def q(self, ws, key, formula_text, kind, text, name=None):
@@ -210,8 +255,9 @@ class AxisSheets:
         else:
             put_text(ws.cell(r, 4), EXTRA_KINDS[kind][0] if kind in EXTRA_KINDS
                      else UNIT_SYSTEMS["SI"].label(kind))
+            si = Expr(f"C{r}")
             d = put_formula(self.book, ws.cell(r, 5),
-                            f'=IF(ISNUMBER(C{r}),C{r}/{self.size(kind)},C{r})',
+                            where(Expr(f"ISNUMBER({si.text})"), si / self.size_expr(kind), si),
                             UNKNOWN if value is UNKNOWN else self.display(value, kind))
             d.number_format = display_format(d.value if value is UNKNOWN else
                                              self.display(value, kind), kind)
@@ -220,37 +266,49 @@ class AxisSheets:
         ws.cell(r, 7).font = Font(color="777777", size=8)
         for j in range(1, 8):
             ws.cell(r, j).border = THIN
+            if j > 1:                # level with the first line of a wrapped description
+                ws.cell(r, j).alignment = Alignment(vertical="top")
         return name
 
     def sub(self, ws, text):
-        """A bold sub-heading row on a quantity sheet."""
+        """A bold sub-heading row in a section of the Calculation sheet."""
         r = ws._next
         put_text(ws.cell(r, 1), text).font = Font(bold=True)
         ws._next += 1
 
     def finish(self, ws):
-        """The print of a quantity sheet: one page, the formula-text column left out (the
-        live formulas are in the file; the page shows the values)."""
+        """The print area of the Calculation sheet: its rows so far, the formula-text column
+        left out (the live formulas are in the file; the page shows the values)."""
         ws.print_area = f"A1:F{ws._next - 1}"
 
     # -- the calculation
     def write_calculation(self):
-        """The Phases sheet (kinematics and the phase table) and the calculation sheets of
-        the one declaration (:func:`leadscrew.model.declare`, evaluated by
-        :class:`leadscrew.cells.Cells`)."""
-        n, i = self.n, self.i
+        """The Calculation sheet, one section below the other: the move's kinematics, then
+        the sections of the one declaration (:func:`leadscrew.model.declare`, evaluated by
+        :class:`leadscrew.cells.Cells`: Thrust, Speed, Life or Nut, Accuracy, Drive); and the
+        phase table of the cycle, under the checks on the Checks sheet
+        (:func:`.checks.checks_sheet`), where the declaration adds the cycle time."""
+        ws = self.qsheet("Move", "The kinematics of one move; the axial force, speed and "
+                         "torque of each phase are in the phase table on the sheet "
+                         f"{self.sheet_name('Checks')}")
+        self._write_move(ws)
+        checks = checks_sheet(self)
+        self._write_phase_table(checks, checks._next)
+        # the sizing itself: the one declaration (leadscrew.model), evaluated as cells
+        self.cells = Cells(self)
+        declare(self.cells)
+        self.finish(ws)
+
+    def _write_move(self, ws):
+        """The kinematics rows of one move: acceleration, top speed, ramp, run and move
+        times, dwell and the axis's inclination."""
+        i = self.i
         E = lambda key: Expr(self.names[key])    # noqa: E731
         I = lambda key: Expr(i(key))             # noqa: E731
-
-        # Motion: kinematics and the phase table
-        ws = self.qsheet("Phases", "The round trip: kinematics, and the axial force, speed and "
-                         "torque of each phase (SI units)")
-        self.sub(ws, "Move kinematics")
-        self.q(ws, "move_acceleration", "=" + where(
-            Expr(f'{i("profile.ramp_time")}<>""'),
-            ramp_acceleration.expr(speed=I("profile.speed"),
-                                        ramp_time=I("profile.ramp_time")),
-            I("profile.acceleration")).text, "acceleration",
+        self.q(ws, "move_acceleration", where(
+            given(I("profile.ramp_time")),
+            ramp_acceleration.expr(speed=I("profile.speed"), ramp_time=I("profile.ramp_time")),
+            I("profile.acceleration")), "acceleration",
             "acceleration used (given, or feed speed / ramp time)")
         self.q(ws, "move_peak_speed", peak_speed.excel(
             speed=i("profile.speed"), acceleration=E("move_acceleration"),
@@ -264,16 +322,31 @@ class AxisSheets:
         self.q(ws, "move_time", move_time.excel(ramp_time=E("move_ramp_time"),
                                                 run_time=E("move_run_time")), "time",
                "time of one move")
-        self.q(ws, "move_dwell", "=" + where(
-            Expr(f'{i("profile.cycles_per_hour")}<>""'),
+        self.q(ws, "move_dwell", where(
+            given(I("profile.cycles_per_hour")),
             cycles_dwell.expr(cycles_per_hour=I("profile.cycles_per_hour"),
-                                   move_time=E("move_time")),
-            I("profile.dwell")).text, "time",
+                              move_time=E("move_time")),
+            I("profile.dwell")), "time",
             "dwell used at each end (given, or what the cycles per hour leave)")
-        self.q(ws, "axis_angle", f'=IF({i("axis.orientation")}="inclined",{i("axis.incline")},'
-               f'INDEX(orientation_deg,MATCH({i("axis.orientation")},orientations,0))*'
-               f'{excel_number(deg)})', "angle", "inclination of the outbound direction")
-        r0 = ws._next + 2
+        orientation = I("axis.orientation")
+        self.q(ws, "axis_angle", where(
+            orientation == "inclined", I("axis.incline"),
+            lookup(Expr("orientation_deg"), orientation, Expr("orientations")) * deg),
+            "angle", "inclination of the outbound direction")
+
+    def _write_phase_table(self, ws, top):
+        """The phase table of the round trip on ``ws`` from row ``top``: a heading, the column
+        headings and a row per phase (time, distance, speeds, acceleration, process and axial
+        force; the declaration fills the drive's columns, :data:`leadscrew.cells.PHASE_COLUMNS`)
+        with the defined names ``phase_<column>`` of its columns."""
+        n, i = self.n, self.i
+        E = lambda key: Expr(self.names[key])    # noqa: E731
+        I = lambda key: Expr(i(key))             # noqa: E731
+        put_text(ws.cell(top, 1), "Phases: the round trip").font = SECTION_FONT
+        ws.row_dimensions[top].height = 18
+        note_row(ws, top + 1, "The axial force, speed and torque of each phase (SI units), "
+                 f"from the move's kinematics on the sheet {self.calc_ws.title}", 11)
+        r0 = top + 2
         cols = ["phase", "direction", "time [s]", "distance [m]", "speed start [m/s]",
                 "speed end [m/s]", "acceleration [m/s²]", "process force [N]",
                 "axial force [N]", "max speed [m/s]", "mean screw speed [rad/s]"]
@@ -284,8 +357,6 @@ class AxisSheets:
             c = put_text(ws.cell(r0, j), t)
             c.fill, c.font = HEAD, HEAD_FONT
             c.alignment = Alignment(wrap_text=True)
-        for j in range(8, len(cols) + 1):
-            ws.column_dimensions[get_column_letter(j)].width = 14
         rows = range(r0 + 1, r0 + 9)
         L = {}
         for j, key in enumerate(["name", "direction", "time", "distance", "v0", "v1", "acc",
@@ -301,8 +372,11 @@ class AxisSheets:
             put_text(ws.cell(r, 1), pname)
             ws.cell(r, 2, direction)
             for col, e in enumerate(kinematics, 3):  # time, distance, speeds, acceleration
-                ws.cell(r, col, "=" + e.text if isinstance(e, Expr) else e)
-            ws.cell(r, 8, "=" + I(f"axis.external {pname}").text)
+                if isinstance(e, Expr):
+                    put_formula(self.book, ws.cell(r, col), e)
+                else:
+                    ws.cell(r, col, e)
+            put_formula(self.book, ws.cell(r, 8), I(f"axis.external {pname}"))
             ws.cell(r, 9, phase_force.excel(
                 mass=I("axis.mass"), acceleration=c("acc"), angle=E("axis_angle"),
                 direction=c("direction"), friction=I("axis.friction"),
@@ -313,18 +387,6 @@ class AxisSheets:
         self.phase_cols, self.phase_rows = L, rows
         self.phases_ws = ws
         ws._next = r0 + 10
-        # the sizing itself: the one declaration (leadscrew.model), evaluated as cells
-        self.cells = Cells(self)
-        declare(self.cells)
-        self.finish(ws)
-        ws.print_area = f"A1:{get_column_letter(len(cols))}{ws._next - 1}"
-        # the phase table runs under the quantity columns: narrow them so that it prints
-        # one page wide at a readable size (the formula text is cut at the cell's edge)
-        for col, width in (("A", 30), ("B", 18), ("G", 16)):
-            ws.column_dimensions[col].width = width
-        ws.row_dimensions[r0].height = 30          # two-line headings with their units
-        for sheet in self.cells.sheets:
-            self.finish(sheet)
 
     def store_phase_values(self):
         """The library's values of the phase table's formulas (the motion's phase table and
