@@ -272,15 +272,8 @@ _LIB = pathlib.Path(__file__).resolve().parent.parent / "lib" / "leadscrew"
 #: a string constant that looks like formula text: a leading '=', an Excel function call,
 #: a text joined with &, a blank test
 _FORMULA_TEXT = re.compile(r'^=|\b[A-Z][A-Z0-9.]*[A-Z]\(|"&|&"|=""|<>""')
-#: modules owned by other work in progress, left out for now: tighten this list as each is
-#: rewritten with leadscrew.formula
-_KNOWN_HAND_WRITTEN = {
-    "excel/calculation.py",    # the unit size and label lookups, the display and incline cells
-    "excel/checks.py",         # value/limit in display units, pass/FAIL, governing, passed
-    "excel/charts.py",         # the chart data cells ("=" + text)
-    "excel/book.py",           # put_text's check of a leading "=" (no formula written)
-    "excel/printing.py",       # none today; being reworked with the calculation sheets
-}
+#: the one module let through: put_text's test of a leading "=" (it writes no formula)
+_KNOWN_HAND_WRITTEN = {"excel/book.py"}
 
 
 def _formula_strings(path):
@@ -317,7 +310,8 @@ def test_no_module_writes_formula_text_by_hand():
         if hits:
             found[rel] = hits
     assert not found, f"formula text written by hand (use leadscrew.formula): {found}"
-    assert {"excel/purchasing.py", "excel/inputs.py", "excel/catalogue.py", "cells.py"} <= \
+    assert {"excel/purchasing.py", "excel/inputs.py", "excel/catalogue.py", "excel/checks.py",
+            "excel/calculation.py", "excel/charts.py", "cells.py"} <= \
         {p.relative_to(_LIB).as_posix() for p in modules}
 
 

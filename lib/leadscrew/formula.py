@@ -34,9 +34,9 @@ import numpy as np
 __all__ = ["Expr", "formula", "pi", "sqrt", "minimum", "maximum", "where", "both", "absolute",
            "sin", "cos", "either", "lookup", "blank", "given", "range_abs", "total",
            "sumproduct", "peak_abs", "largest", "smallest", "round_to", "excel_number",
-           "excel_text", "join", "iferror", "text_part", "trim", "lower", "is_number", "index", "vlookup",
-           "count_if", "left", "mid", "find", "length", "substitute", "decimal_text",
-           "number_of", "not_available", "choose"]
+           "excel_text", "join", "iferror", "text_part", "trim", "lower", "is_number", "index",
+           "vlookup", "match", "count_if", "left", "mid", "find", "length", "substitute",
+           "decimal_text", "number_of", "not_available", "choose"]
 
 # precedence of Excel operators, low to high (& joins texts below + and -)
 _CMP, _CAT, _ADD, _MUL, _NEG, _POW, _ATOM = 1, 2, 3, 4, 5, 6, 7
@@ -604,6 +604,18 @@ def vlookup(key, table, column):
     def find_row(k, rows, col, _exact):
         return next((r[int(col) - 1] for r in rows if _same_text(r[0], k)), math.nan)
     return _call_or_error("VLOOKUP", find_row, key, table, column, False)
+
+
+def match(key, keys):
+    """Position (1 the first) of the first of ``keys`` that equals ``key`` (exactly; texts
+    without regard to case): ``MATCH(key,keys,0)`` in Excel, #N/A (NaN) where none does.
+
+    >>> match(Expr("m", value=0.1), Expr("r", value=[0.3, 0.1, 0.1])).value
+    2.0
+    """
+    def position(k, values, _exact):
+        return next((float(j) for j, v in enumerate(values, 1) if _same_text(v, k)), math.nan)
+    return _call_or_error("MATCH", position, key, keys, 0)
 
 
 def count_if(cells, criterion):

@@ -75,7 +75,7 @@ def put_formula(book, cell, formula, value=UNKNOWN):
     if isinstance(formula, Expr):
         if value is UNKNOWN and formula.value is not None:
             value = formula.value
-        formula = "=" + formula.text
+        formula = formula.formula
     cell.value = formula
     book.put(cell, value)
     return cell

@@ -17,7 +17,7 @@ from openpyxl.utils import get_column_letter
 from ..accuracy import STANDARD_ALIASES, accuracy_table, class_hits
 from ..cells import Cells
 from ..errors import InputError
-from ..formula import Expr, given, lookup, where
+from ..formula import Expr, given, is_number, join, lookup, where
 from ..model import declare
 from ..motion import (cycles_dwell, move_time, peak_speed, phase_force, phase_max_speed,
                       ramp_acceleration, ramp_time, round_trip, run_time)
@@ -91,9 +91,9 @@ class AxisSheets:
         return self.size_expr(kind).text
 
     def label(self, kind):
-        """Excel formula of the display-unit label of ``kind`` (follows the units cell; ``""&``
-        makes a blank label text, not 0)."""
-        return '=""&' + self._unit_entry("unit_labels", kind, None).text
+        """The display-unit label of ``kind`` (an expression: follows the units cell; joined
+        to "" so that a blank label is a text, not 0)."""
+        return join("", self._unit_entry("unit_labels", kind, None))
 
     def unit_size(self, kind):
         """The size of one display unit of ``kind`` as the Tables sheet holds it."""
@@ -240,9 +240,9 @@ class AxisSheets:
         put_text(ws.cell(r, 2), key)
         value = UNKNOWN
         if isinstance(formula_text, Expr):
-            if getattr(formula_text, "value", None) is not None:     # an Expr with its value
+            if formula_text.value is not None:                       # an Expr with its value
                 value = formula_text.value
-            formula_text = "=" + formula_text.text
+            formula_text = formula_text.formula
         if value is UNKNOWN:
             value = self.value_of(key)
         c = put_formula(self.book, ws.cell(r, 3), formula_text, value)
@@ -257,7 +257,7 @@ class AxisSheets:
                      else UNIT_SYSTEMS["SI"].label(kind))
             si = Expr(f"C{r}")
             d = put_formula(self.book, ws.cell(r, 5),
-                            where(Expr(f"ISNUMBER({si.text})"), si / self.size_expr(kind), si),
+                            where(is_number(si), si / self.size_expr(kind), si),
                             UNKNOWN if value is UNKNOWN else self.display(value, kind))
             d.number_format = display_format(d.value if value is UNKNOWN else
                                              self.display(value, kind), kind)
@@ -413,7 +413,7 @@ class AxisSheets:
             kept = getattr(getattr(self, "cells", None), "_values", None) or {}
             for key, (col, _) in L.items():
                 cell = ws[f"{col}{r}"]
-                if isinstance(cell.value, str) and cell.value.startswith("="):
+                if cell.data_type == "f":                 # a formula
                     value = values[key] if key in values else (
                         kept[key][k] if key in kept else UNKNOWN)
                     self.book.put(cell, UNKNOWN if value is UNKNOWN else float(value))

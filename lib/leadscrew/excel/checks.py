@@ -7,7 +7,7 @@ from openpyxl.formatting.rule import FormulaRule
 from openpyxl.styles import Alignment, Font
 from openpyxl.utils import get_column_letter
 
-from ..formula import Expr, lookup, where
+from ..formula import Expr, count_if, lookup, match, smallest, where
 from ..margins import margin_above, margin_below
 from .book import (GOV_DXF, GREEN_DXF, RED_DXF, SCI, THIN, UNKNOWN, cell_ref, put_formula,
                    put_text, write_header, write_title)
@@ -57,7 +57,7 @@ def write_checks(ax):
     ws = ax.checks_ws
     r = FIRST_ROW
     first = r
-    gov_range = f"$F${first}:$F${first + len(ax.report.checks) - 1}"
+    margins = Expr(f"$F${first}:$F${first + len(ax.report.checks) - 1}")
     gov = ax.report.governing
     for ck in ax.report.checks:
         vexpr, lexpr = ax.cells.checks.get(ck.key, (None, None))
@@ -88,8 +88,8 @@ def write_checks(ax):
                         "pass" if ck.passed else "FAIL")
             # one governing row: the first of the least margins (margins.governing_index)
             put_formula(ax.book, ws.cell(r, 8),
-                        f'=IF(ROW()-{first - 1}=MATCH(MIN({gov_range}),{gov_range},0),'
-                        f'"governing","")', "governing" if ck is gov else "")
+                        where(match(smallest(margins), margins) == r - first + 1,
+                              "governing", ""), "governing" if ck is gov else "")
         else:
             put_text(ws.cell(r, 7), "info")
         ax.write_label(ws, r, 5, ck.kind)
@@ -105,25 +105,25 @@ def write_checks(ax):
         _merge_basis(ws, r)
         r += 1
     last = r - 1
-    rng = f"$F${first}:$F${last}"
     put_text(ws.cell(r + 1, 1), "governing check").font = Font(bold=True)
     g = put_formula(ax.book, ws.cell(r + 1, 2),
-                    lookup(Expr(f"$B${first}:$B${last}"), Expr(f"MIN({rng})"), Expr(rng)),
+                    lookup(Expr(f"$B${first}:$B${last}"), smallest(margins), margins),
                     gov.key if gov else UNKNOWN)
     g.font = Font(bold=True)
     ax.book.name(ax.n("governing"), cell_ref(ws.title, "B", r + 1))
     put_text(ws.cell(r + 2, 1), "all checks pass").font = Font(bold=True)
     # every row a pass (or info): a check that is an error (a mistyped input) is no pass
-    res = f"$G${first}:$G${last}"
+    res = Expr(f"$G${first}:$G${last}")
     put_formula(ax.book, ws.cell(r + 2, 2),
-                f'=IF(COUNTIF({res},"pass")+COUNTIF({res},"info")=ROWS({res}),"yes","NO")',
-                "yes" if ax.report.passed else "NO")
+                where(count_if(res, "pass") + count_if(res, "info") == last - first + 1,
+                      "yes", "NO"), "yes" if ax.report.passed else "NO")
     ax.book.name(ax.n("passed"), cell_ref(ws.title, "B", r + 2))
     res = f"G{first}:G{last}"
-    ws.conditional_formatting.add(res, FormulaRule(formula=[f'G{first}="pass"'],
-                                                   fill=GREEN_DXF))
-    ws.conditional_formatting.add(res, FormulaRule(formula=[f'G{first}="FAIL"'],
-                                                   fill=RED_DXF))
+    ws.conditional_formatting.add(res, FormulaRule(
+        formula=[(Expr(f"G{first}") == "pass").text], fill=GREEN_DXF))
+    ws.conditional_formatting.add(res, FormulaRule(
+        formula=[(Expr(f"G{first}") == "FAIL").text], fill=RED_DXF))
     ws.conditional_formatting.add(f"A{first}:H{last}", FormulaRule(
-        formula=[f'$H{first}="governing"'], fill=GOV_DXF, font=Font(bold=True)))
+        formula=[(Expr(f"$H{first}") == "governing").text], fill=GOV_DXF,
+        font=Font(bold=True)))
     ws.print_area = f"A1:{get_column_letter(BASIS_COLUMNS[1])}{ws._next - 1}"
