@@ -3,7 +3,9 @@ sizing report) and every screened candidate in numpy arrays (:class:`Candidates`
 catalogue screen). The third, the workbook's cells, is :class:`leadscrew.cells.Cells`.
 """
 
+import functools
 import math
+import os
 from contextlib import contextmanager
 
 import numpy as np
@@ -211,7 +213,7 @@ class Candidates(Evaluation):
         self.margins = self._by_check.T
         self.values = CandidateValues(self.shape)
         self.mask = None
-        self._cache = {}
+        self._columns = _columns_of(self.screws, design.profile.stroke)
 
     def _mounting(self, per_pair=None, per_span=None):
         """A row (1, mountings) from values per support pair or per spans pair."""
@@ -222,22 +224,10 @@ class Candidates(Evaluation):
 
     # inputs
     def _per_screw(self, field):
-        if field not in self._cache:
-            stroke = self.design.profile.stroke
-            get = DERIVED.get(field)
-            out = []
-            for s in self.screws:
-                try:
-                    x = get(s, stroke) if get else getattr(s, field)
-                except InputError:
-                    x = None               # e.g. no tabulated class for this travel
-                out.append(x)
-            if all(x is None or isinstance(x, (int, float)) for x in out):
-                col = np.array([np.nan if x is None else x for x in out], float)
-            else:
-                col = np.array(out, dtype=object)
-            self._cache[field] = col[:, None]
-        return self._cache[field]
+        if field not in self._columns:
+            self._columns[field] = _screw_column(self.screws, self.design.profile.stroke,
+                                                 field)
+        return self._columns[field]
 
     def value(self, name):
         group, field = name.split(".")
@@ -343,6 +333,43 @@ class Candidates(Evaluation):
 
     def drive(self, torque, motor_speed, load_inertia):
         pass
+
+
+def _columns_of(screws, stroke):
+    """The inputs of every screw built so far for ``screws`` and ``stroke``, by field
+    (:func:`_screw_column`). The screws are immutable, so their columns are kept between
+    screens of the same screws and stroke: the derived inputs look tables up per screw, which
+    costs more than the rest of a small screen, and a view screens the same screws again on
+    every change. A new, unshared dict when the screws are not hashable."""
+    try:
+        return _shared_columns(screws, stroke, os.environ.get("LEADSCREW_DATA"))
+    except TypeError:
+        return {}
+
+
+@functools.lru_cache(maxsize=16)
+def _shared_columns(screws, stroke, data):
+    return {}
+
+
+def _screw_column(screws, stroke, field):
+    """One input of every screw, as a read-only column (screws, 1): float (NaN where a screw
+    has none), else object."""
+    get = DERIVED.get(field)
+    out = []
+    for s in screws:
+        try:
+            x = get(s, stroke) if get else getattr(s, field)
+        except InputError:
+            x = None                   # e.g. no tabulated class for this travel
+        out.append(x)
+    if all(x is None or isinstance(x, (int, float)) for x in out):
+        col = np.array([np.nan if x is None else x for x in out], float)
+    else:
+        col = np.array(out, dtype=object)
+    col = col[:, None]
+    col.flags.writeable = False
+    return col
 
 
 class CandidateValues(dict):
