@@ -17,7 +17,7 @@ from .margins import margin
 from .model import DERIVED, ORDER, SENSE
 from .supports import end_fixity_factor
 
-__all__ = ["Evaluation", "Report", "Candidates", "CandidateValues"]
+__all__ = ["Evaluation", "Report", "Candidates", "CandidateValues", "grid_blocks"]
 
 
 class _Columns(dict):
@@ -186,48 +186,66 @@ class Candidates(Evaluation):
 
     The candidates are the grid ``screws`` × ``supports`` pairs × ``spans`` (buckling length,
     speed span), in that order (candidate ``(i·P + j)·S + k`` is screw i on pair j and spans
-    k). A value of the screw alone is an array of shape (screws, 1), one of the mounting
-    alone (1, mountings), so numpy broadcasting computes what depends on the screw only once
-    per screw (the drive's phase torques, the life) and the rest per candidate. The rest of the
-    design is the axis case's. :attr:`values` holds each quantity over the candidates (NaN
-    where a candidate has none), :attr:`margins` each check (column ``j`` is check
-    ``keys[j]``; NaN where it does not apply).
+    k): rows of screws, columns of *mountings* (a pair and its spans). ``block`` (a pair of
+    slices, :func:`grid_blocks`) evaluates those rows and columns of the grid only, the
+    screen's way of keeping every array of one evaluation small enough to stay in the cache;
+    :attr:`shape` is then the block's. A value of the screw alone is an array of shape
+    (screws, 1), one of the mounting alone (1, mountings), so numpy broadcasting computes what
+    depends on the screw only once per screw (the drive's phase torques, the life) and the
+    rest per candidate. The rest of the design is the axis case's. :attr:`values` holds each
+    quantity over the candidates (NaN where a candidate has none); :attr:`by_check` each
+    check's margins, shape (checks, screws, mountings) (``by_check[j]`` is check ``keys[j]``;
+    NaN where it does not apply), written into ``out[(slice(None),) + block]`` when ``out``
+    (checks × the whole grid) is given; :attr:`margins` is the (candidates, checks) table of
+    an evaluation of its own margins.
     """
 
     #: the installation fields that vary per candidate
     _MOUNTING = ("buckling_supports", "speed_supports", "buckling_length", "speed_span")
 
-    def __init__(self, design, table, screws, supports, spans, keys):
+    def __init__(self, design, table, screws, supports, spans, keys, block=None, out=None):
         super().__init__(design, table)
-        self.screws = screws
         self.supports = supports
         self.spans = np.asarray(spans, float).reshape(-1, 2)
-        self.shape = (len(screws), len(supports) * len(self.spans))
+        grid = (len(screws), len(supports) * len(self.spans))
+        self.block = block or (slice(0, grid[0]), slice(0, grid[1]))
+        rows, cols = (range(*b.indices(size)) for b, size in zip(self.block, grid))
+        self.screws = tuple(screws)[self.block[0]]
+        # the support pair and spans of each column
+        self._pair, self._span = np.divmod(np.arange(cols.start, cols.stop, cols.step),
+                                           len(self.spans))
+        self.shape = (len(rows), len(cols))
         self.n = self.shape[0] * self.shape[1]
         self.keys = keys
         self.column = {k: j for j, k in enumerate(keys)}
-        # one contiguous row per check (a check's margins are written at once), seen as the
-        # (candidates, checks) table; a check no candidate has stays NaN
-        self._by_check = np.empty((len(keys), self.n))
+        # one row per check (a check's margins are written at once); a check no candidate
+        # has is NaN (finish)
+        if out is None:
+            out = np.empty((len(keys),) + self.shape)
+            self.margins = out.reshape(len(keys), self.n).T
+        else:
+            out = out[(slice(None),) + self.block]
+            self.margins = None
+        self.by_check = out
         self._written = set()
-        self.margins = self._by_check.T
         self.values = CandidateValues(self.shape)
         self.mask = None
-        self._columns = _columns_of(self.screws, design.profile.stroke)
+        # every screw's columns (the whole grid's rows), taken for the block's rows
+        self._columns = _columns_of(tuple(screws), design.profile.stroke)
+        self._all_screws = tuple(screws)
 
     def _mounting(self, per_pair=None, per_span=None):
         """A row (1, mountings) from values per support pair or per spans pair."""
-        n_pairs, n_spans = len(self.supports), len(self.spans)
         if per_pair is not None:
-            return np.repeat(np.asarray(per_pair), n_spans)[None, :]
-        return np.tile(np.asarray(per_span), n_pairs)[None, :]
+            return np.asarray(per_pair)[self._pair][None, :]
+        return np.asarray(per_span)[self._span][None, :]
 
     # inputs
     def _per_screw(self, field):
         if field not in self._columns:
-            self._columns[field] = _screw_column(self.screws, self.design.profile.stroke,
+            self._columns[field] = _screw_column(self._all_screws, self.design.profile.stroke,
                                                  field)
-        return self._columns[field]
+        return self._columns[field][self.block[0]]
 
     def value(self, name):
         group, field = name.split(".")
@@ -318,7 +336,7 @@ class Candidates(Evaluation):
             return
         m = self._masked(margin(np.asarray(value, float), np.asarray(limit, float), SENSE[key]))
         j = self.column[key]
-        self._by_check[j].reshape(self.shape)[...] = m        # broadcast in place
+        self.by_check[j][...] = m        # broadcast in place
         self._written.add(j)
 
     def finish(self):
@@ -326,7 +344,7 @@ class Candidates(Evaluation):
         complete."""
         for j in range(len(self.keys)):
             if j not in self._written:
-                self._by_check[j].fill(np.nan)
+                self.by_check[j][...] = np.nan
 
     def note(self, key, text):
         pass
@@ -372,6 +390,20 @@ def _screw_column(screws, stroke, field):
     return col
 
 
+def grid_blocks(n_screws, n_mountings, chunk=None):
+    """Blocks ``(rows, cols)`` (slices) covering the grid of ``n_screws`` × ``n_mountings``
+    candidates, each of at most ``chunk`` candidates (None: one block, the whole grid): whole
+    rows of screws, as many as fit, else one screw's mountings cut in runs of ``chunk``. In
+    the grid's order, so the blocks of rows are runs of candidates."""
+    if chunk is None or n_screws * n_mountings <= chunk:
+        return [(slice(0, n_screws), slice(0, n_mountings))]
+    chunk = max(int(chunk), 1)
+    rows = max(chunk // max(n_mountings, 1), 1)
+    width = min(n_mountings, chunk)
+    return [(slice(i, min(i + rows, n_screws)), slice(j, min(j + width, n_mountings)))
+            for i in range(0, n_screws, rows) for j in range(0, n_mountings, width)]
+
+
 class CandidateValues(dict):
     """Quantities over candidates by key: kept in their compact (screws, mountings) form,
     given out as one value per candidate (a float where all candidates share it)."""
@@ -379,6 +411,43 @@ class CandidateValues(dict):
     def __init__(self, shape):
         super().__init__()
         self.shape = shape
+        self._blocks = {}          # key -> the blocks (index) take() wrote it for
+
+    def take(self, k, evaluation):
+        """Place the quantities of block ``k`` of the grid, ``evaluation`` (a
+        :class:`Candidates` of that block), in the whole grid's values: a float is the same in
+        every block; an array goes to its place in an array of the grid, (screws, 1) for a
+        value of the screw alone, (1, mountings) for one of the mounting alone (told by the
+        block's broadcasting; a block one row or one column wide keeps that row or column)."""
+        rows, cols = evaluation.block
+        shape = evaluation.shape
+        for key in dict.keys(evaluation.values):
+            x = dict.__getitem__(evaluation.values, key)
+            if isinstance(x, float):
+                super().__setitem__(key, x)
+                continue
+            x = np.asarray(x, float)
+            x = x.reshape((1,) * (2 - x.ndim) + x.shape)
+            if key not in self._blocks:
+                self._blocks[key] = set()
+                size = tuple(g if (b == 1 or d != 1) else 1
+                             for g, b, d in zip(self.shape, shape, x.shape))
+                super().__setitem__(key, np.empty(size))
+            grid = super().__getitem__(key)
+            place = tuple(b if g != 1 else slice(0, 1) for b, g in zip((rows, cols), grid.shape))
+            target = grid[place]
+            target[...] = x
+            self._blocks[key].add(k)
+
+    def finish(self, blocks):
+        """NaN in the blocks (of ``blocks``, :func:`grid_blocks`) that had no value of a
+        quantity (declared for the other blocks' candidates only)."""
+        for key, written in self._blocks.items():
+            grid = super().__getitem__(key)
+            for k, (rows, cols) in enumerate(blocks):
+                if k not in written:
+                    grid[tuple(b if g != 1 else slice(0, 1)
+                               for b, g in zip((rows, cols), grid.shape))] = np.nan
 
     def __getitem__(self, key):
         x = super().__getitem__(key)

@@ -42,7 +42,7 @@ import numpy as np
 
 from .catalogue import catalogue
 from .errors import InputError
-from .evaluations import Candidates
+from .evaluations import Candidates, CandidateValues, grid_blocks
 from .model import CHECK_DECLARATIONS, declare
 from .motion import phases
 from .sizing import Installation
@@ -67,6 +67,10 @@ BELOW_MINIMUM = "below the minimum margin"
 #: rows of the margin table reduced at a time (SelectionResult._governing): small enough to
 #: stay in the cache
 _BLOCK = 4096
+#: candidates the screen evaluates at a time (screen's ``chunk``): every array of one block
+#: stays in the cache, where the whole grid's temporaries at 10^6 candidates (8 MB each) go
+#: through memory and are allocated and freed afresh
+CHUNK = 65_536
 #: a candidate set this small is sorted outright (_smallest)
 _SORT_OUTRIGHT = 4096
 
@@ -174,20 +178,17 @@ class SelectionResult:
     @functools.cached_property
     def _governing(self):
         """(governing check index, its margin) per candidate: the least margin, NaN (a check
-        that does not apply) counted as +inf, the first check on a tie. Worked out in blocks
-        of rows, so no copy of the whole margin table is made (at 10^6 candidates a copy
-        costs more than the reduction)."""
+        that does not apply) counted as +inf, the first check on a tie
+        (:func:`_least_margin`). Worked out in blocks of rows, so no copy of the whole margin
+        table is made (at 10^6 candidates a copy costs more than the reduction). The screen
+        works it out block by block as it goes and gives it to its result."""
         M = np.asarray(self.margins, dtype=float)
         n = M.shape[0]
         arg = np.zeros(n, np.intp)
         best = np.full(n, np.inf)
         if M.ndim == 2 and M.shape[1]:
             for i in range(0, n, _BLOCK):
-                blk = M[i:i + _BLOCK]
-                m = np.where(np.isnan(blk), np.inf, blk)
-                a = m.argmin(axis=1)
-                arg[i:i + _BLOCK] = a
-                best[i:i + _BLOCK] = np.take_along_axis(m, a[:, None], 1)[:, 0]
+                _least_margin(M[i:i + _BLOCK].T, arg[i:i + _BLOCK], best[i:i + _BLOCK])
         return arg, best
 
     @property
@@ -454,16 +455,49 @@ def _pick_smallest(cand, keys, k):
     return np.concatenate([below, tied])
 
 
-def _grid(screws, supports, spans):
-    """Cartesian product screws × supports × spans as flat arrays."""
-    nS, nP, nL = len(screws), len(supports), len(spans)
-    s = np.repeat(np.arange(nS), nP * nL)
-    p = np.tile(np.repeat(np.arange(nP), nL), nS)
-    k = np.tile(np.arange(nL), nS * nP)
-    return s, p, k
+def _least_margin(by_check, arg, best):
+    """The governing check of candidates, from ``by_check`` (the checks' margins, one array
+    each): its index into ``arg`` and its margin into ``best`` (arrays of the candidates'
+    shape, filled in place). The least margin; NaN (a check that does not apply) never
+    governs, a candidate without any has index 0 and margin +inf; of equal margins the
+    first check."""
+    arg[...] = 0
+    best[...] = np.inf
+    less = np.empty(best.shape, bool)
+    for j, m in enumerate(by_check):
+        np.less(m, best, out=less)           # False for NaN: it never governs
+        np.copyto(best, m, where=less)
+        np.copyto(arg, j, where=less)
 
 
-def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=None, name=None):
+def _evaluate(design, table, screws, supports, spans, chunk):
+    """The declared sizing over the grid ``screws`` × (``supports`` × ``spans``), in blocks of
+    at most ``chunk`` candidates (None: at once, :func:`~leadscrew.evaluations.grid_blocks`).
+
+    Returns ``(margins, values, governing)``: the (candidates, checks) margin table, the
+    quantities (:class:`~leadscrew.evaluations.CandidateValues`) and the governing check and
+    margin per candidate (:func:`_least_margin`, worked out while the block's margins are in
+    the cache). Each candidate's numbers are the same, whatever the blocks: every operation
+    of the declaration is element by element over candidates."""
+    shape = (len(screws), len(supports) * len(spans))
+    margins = np.empty((len(_KEYS),) + shape)
+    arg, best = np.empty(shape, np.intp), np.empty(shape)
+    values = CandidateValues(shape)
+    blocks = grid_blocks(*shape, chunk)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        for k, block in enumerate(blocks):
+            evaluation = Candidates(design, table, screws, supports, spans, _KEYS, block,
+                                    out=margins)
+            declare(evaluation)
+            evaluation.finish()
+            values.take(k, evaluation)
+            _least_margin(evaluation.by_check, arg[block], best[block])
+    values.finish(blocks)
+    return margins.reshape(len(_KEYS), -1).T, values, (arg.reshape(-1), best.reshape(-1))
+
+
+def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=None, name=None,
+           chunk=CHUNK):
     """Screen candidate screws for an axis, vectorized over every candidate.
 
     Parameters
@@ -480,6 +514,9 @@ def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=Non
         (buckling length, speed span) pairs [m]; default the installation's
     max_lengths : array, optional
         Longest catalogue shaft of each screw [m] (NaN: not listed)
+    chunk : int or None, optional
+        Candidates evaluated at a time (default :data:`CHUNK`; None: all at once). The
+        results are the same whatever the chunk; a large grid is faster in chunks.
 
     Returns
     -------
@@ -506,30 +543,29 @@ def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=Non
     if spans is None:
         spans = ((inst.buckling_length, inst.speed_span),)
     spans = np.asarray(spans, dtype=float).reshape(-1, 2)
-    si, pi_, ki = _grid(screws, supports, spans)
-    # the declared sizing, evaluated over every candidate at once (one row each)
-    evaluation = Candidates(ax.design, phases(ax.axis, ax.profile), screws, supports, spans,
-                            _KEYS)
-    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        declare(evaluation)
-    evaluation.finish()
-    M, values = evaluation.margins, evaluation.values
-    # each candidate's support names, shared strings (no copy of the text per candidate)
-    b_sup = np.array([p[0] for p in supports], dtype=object)[pi_]
-    v_sup = np.array([p[1] for p in supports], dtype=object)[pi_]
-    Lb, Ls = spans[ki, 0], spans[ki, 1]
+    margins, values, governing = _evaluate(ax.design, phases(ax.axis, ax.profile), screws,
+                                           supports, spans, chunk)
+    # per candidate: its screw, its supports (shared strings, no copy of the text per
+    # candidate) and spans, as the grid's rows (screws) by columns (pair, spans)
+    n_mountings = len(supports) * len(spans)
+    si = np.repeat(np.arange(len(screws)), n_mountings)
+    b_sup, v_sup = (np.tile(np.repeat(np.array([p[j] for p in supports], dtype=object),
+                                      len(spans)), len(screws)) for j in (0, 1))
+    Lb, Ls = (np.tile(spans[:, j], len(supports) * len(screws)) for j in (0, 1))
 
+    lengths = np.array([s.length for s in screws])
     length_ok = None
-    lengths = np.array([s.length for s in screws])[si]
     if max_lengths is not None:
-        lim = np.asarray(max_lengths, float)[si]
-        length_ok = np.isnan(lim) | (lengths <= lim + 1e-12)
+        lim = np.asarray(max_lengths, float)
+        length_ok = np.repeat(np.isnan(lim) | (lengths <= lim + 1e-12), n_mountings)
     # the axis must fit on the screw (sizing.check_fits, which the report raises)
     tol = 1 + 1e-12
-    fits = (ax.profile.stroke <= lengths * tol) & (Lb <= lengths * tol) & (Ls <= lengths * tol)
+    longest = lengths[:, None] * tol
+    fits = ((ax.profile.stroke <= longest) & (Lb[None, :n_mountings] <= longest)
+            & (Ls[None, :n_mountings] <= longest)).reshape(-1)
     result = SelectionResult(name or ax.name, screws, si, b_sup, v_sup,
-                             Lb, Ls, M, values, length_ok, inst, ax, fits)
-    result._governing        # the governing check of each candidate is part of the screen
+                             Lb, Ls, margins, values, length_ok, inst, ax, fits)
+    result.__dict__["_governing"] = governing     # the cached property, worked out above
     return result
 
 
