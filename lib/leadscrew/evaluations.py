@@ -193,17 +193,16 @@ class Candidates(Evaluation):
     (screws, 1), one of the mounting alone (1, mountings), so numpy broadcasting computes what
     depends on the screw only once per screw (the drive's phase torques, the life) and the
     rest per candidate. The rest of the design is the axis case's. :attr:`values` holds each
-    quantity over the candidates (NaN where a candidate has none); :attr:`by_check` each
-    check's margins, shape (checks, screws, mountings) (``by_check[j]`` is check ``keys[j]``;
-    NaN where it does not apply), written into ``out[(slice(None),) + block]`` when ``out``
-    (checks × the whole grid) is given; :attr:`margins` is the (candidates, checks) table of
-    an evaluation of its own margins.
+    quantity over the candidates (NaN where a candidate has none), :attr:`checked` the
+    margins of each check of ``keys`` that some candidate has (NaN where it does not apply),
+    both in that compact broadcast form (:class:`CandidateValues`); :meth:`margins` is the
+    (candidates, checks) table.
     """
 
     #: the installation fields that vary per candidate
     _MOUNTING = ("buckling_supports", "speed_supports", "buckling_length", "speed_span")
 
-    def __init__(self, design, table, screws, supports, spans, keys, block=None, out=None):
+    def __init__(self, design, table, screws, supports, spans, keys, block=None):
         super().__init__(design, table)
         self.supports = supports
         self.spans = np.asarray(spans, float).reshape(-1, 2)
@@ -217,18 +216,8 @@ class Candidates(Evaluation):
         self.shape = (len(rows), len(cols))
         self.n = self.shape[0] * self.shape[1]
         self.keys = keys
-        self.column = {k: j for j, k in enumerate(keys)}
-        # one row per check (a check's margins are written at once); a check no candidate
-        # has is NaN (finish)
-        if out is None:
-            out = np.empty((len(keys),) + self.shape)
-            self.margins = out.reshape(len(keys), self.n).T
-        else:
-            out = out[(slice(None),) + self.block]
-            self.margins = None
-        self.by_check = out
-        self._written = set()
         self.values = CandidateValues(self.shape)
+        self.checked = CandidateValues(self.shape)
         self.mask = None
         # every screw's columns (the whole grid's rows), taken for the block's rows
         self._columns = _columns_of(tuple(screws), design.profile.stroke)
@@ -332,19 +321,15 @@ class Candidates(Evaluation):
         return value
 
     def check(self, key, value, limit, kind, source=""):
-        if limit is None or key not in self.column:
+        if limit is None or key not in self.keys:
             return
-        m = self._masked(margin(np.asarray(value, float), np.asarray(limit, float), SENSE[key]))
-        j = self.column[key]
-        self.by_check[j][...] = m        # broadcast in place
-        self._written.add(j)
+        self.checked[key] = self._masked(margin(np.asarray(value, float),
+                                                np.asarray(limit, float), SENSE[key]))
 
-    def finish(self):
-        """Mark the checks no candidate has as not applying (NaN); the margins are then
-        complete."""
-        for j in range(len(self.keys)):
-            if j not in self._written:
-                self.by_check[j][...] = np.nan
+    def margins(self):
+        """The (candidates, checks) margin table: column ``j`` is check ``keys[j]``, NaN where
+        it does not apply (:meth:`CandidateValues.table`)."""
+        return self.checked.table(self.keys)
 
     def note(self, key, text):
         pass
@@ -413,21 +398,26 @@ class CandidateValues(dict):
         self.shape = shape
         self._blocks = {}          # key -> the blocks (index) take() wrote it for
 
-    def take(self, k, evaluation):
-        """Place the quantities of block ``k`` of the grid, ``evaluation`` (a
-        :class:`Candidates` of that block), in the whole grid's values: a float is the same in
-        every block; an array goes to its place in an array of the grid, (screws, 1) for a
-        value of the screw alone, (1, mountings) for one of the mounting alone (told by the
-        block's broadcasting; a block one row or one column wide keeps that row or column)."""
-        rows, cols = evaluation.block
-        shape = evaluation.shape
-        for key in dict.keys(evaluation.values):
-            x = dict.__getitem__(evaluation.values, key)
+    def take(self, k, block, part):
+        """Place ``part``, the :class:`CandidateValues` of block ``k`` of the grid (``block``:
+        its rows and columns, :func:`grid_blocks`), in these of the whole grid: a float is
+        the same in every block; an array goes to its place in an array of the grid,
+        (screws, 1) for a value of the screw alone, (1, mountings) for one of the mounting
+        alone (told by the block's broadcasting; a block one row or one column wide keeps
+        that row or column). The block of the whole grid is kept as it is."""
+        rows, cols = block
+        shape = part.shape
+        for key in dict.keys(part):
+            x = dict.__getitem__(part, key)
             if isinstance(x, float):
                 super().__setitem__(key, x)
                 continue
             x = np.asarray(x, float)
             x = x.reshape((1,) * (2 - x.ndim) + x.shape)
+            if shape == self.shape:                 # one block: the grid's own arrays
+                super().__setitem__(key, x)
+                self._blocks[key] = {k}
+                continue
             if key not in self._blocks:
                 self._blocks[key] = set()
                 size = tuple(g if (b == 1 or d != 1) else 1
@@ -459,6 +449,20 @@ class CandidateValues(dict):
 
     def get(self, key, default=None):
         return self[key] if key in self else default
+
+    def table(self, keys):
+        """The (candidates, keys) table of these values, one column per key (NaN for a key
+        without values), each column contiguous (the table is the transpose of one row per
+        key). The values are not expanded in place."""
+        n = self.shape[0] * self.shape[1]
+        by_key = np.empty((len(keys), n))
+        for j, key in enumerate(keys):
+            x = dict.get(self, key, np.nan)
+            if np.shape(x) == (n,):
+                by_key[j] = x
+            else:
+                by_key[j].reshape(self.shape)[...] = x
+        return by_key.T
 
     def items(self):
         return ((k, self[k]) for k in self)

@@ -128,7 +128,8 @@ class SelectionResult:
     """The screened candidates: margins of every check, the governing check, pass or fail.
 
     Arrays run over candidates. ``margins[:, j]`` is the margin of check ``CHECKS[j]`` (NaN
-    where the check does not apply to that candidate). ``governing`` indexes ``CHECKS``.
+    where the check does not apply to that candidate); a screen's table is built when first
+    asked for (:class:`_MarginTable`). ``governing`` indexes ``CHECKS``.
     """
 
     name: str
@@ -149,6 +150,18 @@ class SelectionResult:
     #: the least governing margin a candidate must have to pass (a fraction, >= 0); None: the
     #: axis' ``[selection] min_margin`` (0 without an axis case)
     min_margin: float = None
+
+    def __post_init__(self):
+        if isinstance(self.margins, _MarginTable):
+            self._margin_table = self.margins      # the table is built when first asked for
+            del self.margins
+
+    def __getattr__(self, name):
+        # only for an attribute not found: the margin table of a screen, on first use
+        if name == "margins" and "_margin_table" in self.__dict__:
+            self.margins = self.__dict__.pop("_margin_table").dense()
+            return self.margins
+        raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
 
     @property
     def count(self):
@@ -188,7 +201,8 @@ class SelectionResult:
         best = np.full(n, np.inf)
         if M.ndim == 2 and M.shape[1]:
             for i in range(0, n, _BLOCK):
-                _least_margin(M[i:i + _BLOCK].T, arg[i:i + _BLOCK], best[i:i + _BLOCK])
+                _least_margin(enumerate(M[i:i + _BLOCK].T), arg[i:i + _BLOCK],
+                              best[i:i + _BLOCK])
         return arg, best
 
     @property
@@ -427,6 +441,20 @@ class SelectionResult:
         return self.to_frame(top=20).to_html(float_format=lambda x: f"{x:.4g}")
 
 
+class _MarginTable:
+    """The screen's margins as it keeps them: each check's margins over the grid in compact
+    form (:class:`~leadscrew.evaluations.CandidateValues`: a check of the screw alone is one
+    value per screw). :meth:`dense` is the (candidates, checks) table of
+    :attr:`SelectionResult.margins`, built only when that is first asked for: the ranking,
+    its tables and the views never need it, and at 10^6 candidates it is 145 MB to write."""
+
+    def __init__(self, checked):
+        self.checked = checked
+
+    def dense(self):
+        return self.checked.table(_KEYS)
+
+
 def _smallest(cand, keys, k=None):
     """The candidates ``cand`` sorted by ``keys`` (functions of candidate indices giving one
     sort key each, the first the primary; the last must tell every candidate apart), the
@@ -455,45 +483,69 @@ def _pick_smallest(cand, keys, k):
     return np.concatenate([below, tied])
 
 
-def _least_margin(by_check, arg, best):
-    """The governing check of candidates, from ``by_check`` (the checks' margins, one array
-    each): its index into ``arg`` and its margin into ``best`` (arrays of the candidates'
-    shape, filled in place). The least margin; NaN (a check that does not apply) never
-    governs, a candidate without any has index 0 and margin +inf; of equal margins the
-    first check."""
+def _least_margin(checked, arg, best):
+    """The governing check of candidates, from ``checked`` (pairs of a check's index and its
+    margins, arrays that broadcast to the candidates' shape): its index into ``arg`` and its
+    margin into ``best`` (arrays of the candidates' shape, filled in place). The least margin;
+    NaN (a check that does not apply) never governs, a candidate without any has index 0 and
+    margin +inf; of equal margins the first check.
+
+    The checks of one compact shape (those of the screw alone: one margin per screw) are
+    reduced among themselves first, at that shape, and only their least margin is taken
+    over every candidate."""
     arg[...] = 0
     best[...] = np.inf
+    by_shape = {}
+    for j, m in checked:
+        m = np.asarray(m, float)
+        by_shape.setdefault(m.shape, []).append((j, m))
     less = np.empty(best.shape, bool)
-    for j, m in enumerate(by_check):
-        np.less(m, best, out=less)           # False for NaN: it never governs
+    for j, m in by_shape.pop(best.shape, ()):     # in the checks' order: less is enough
+        np.less(m, best, out=less)
         np.copyto(best, m, where=less)
         np.copyto(arg, j, where=less)
+    for shape, group in by_shape.items():
+        a, b = np.zeros(shape, np.intp), np.full(shape, np.inf)
+        for j, m in group:
+            _take_less(a, b, j, m)
+        _take_less(arg, best, a, b)
+
+
+def _take_less(arg, best, index, margin):
+    """Where (``margin``, ``index``) is less than (``best``, ``arg``) — a smaller margin, or
+    the same from an earlier check — take it (in place; a NaN margin is never less)."""
+    less = margin < best
+    less |= (margin == best) & (index < arg)
+    np.copyto(best, margin, where=less)
+    np.copyto(arg, index, where=less)
 
 
 def _evaluate(design, table, screws, supports, spans, chunk):
     """The declared sizing over the grid ``screws`` × (``supports`` × ``spans``), in blocks of
     at most ``chunk`` candidates (None: at once, :func:`~leadscrew.evaluations.grid_blocks`).
 
-    Returns ``(margins, values, governing)``: the (candidates, checks) margin table, the
-    quantities (:class:`~leadscrew.evaluations.CandidateValues`) and the governing check and
-    margin per candidate (:func:`_least_margin`, worked out while the block's margins are in
-    the cache). Each candidate's numbers are the same, whatever the blocks: every operation
-    of the declaration is element by element over candidates."""
+    Returns ``(checked, values, governing)``: the margins of each check some candidate has
+    and the quantities, both over the grid in compact form
+    (:class:`~leadscrew.evaluations.CandidateValues`), and the governing check and margin per
+    candidate (:func:`_least_margin`, worked out on each block's margins as they come). Each
+    candidate's numbers are the same, whatever the blocks: every operation of the
+    declaration is element by element over candidates."""
     shape = (len(screws), len(supports) * len(spans))
-    margins = np.empty((len(_KEYS),) + shape)
     arg, best = np.empty(shape, np.intp), np.empty(shape)
-    values = CandidateValues(shape)
+    checked, values = CandidateValues(shape), CandidateValues(shape)
     blocks = grid_blocks(*shape, chunk)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         for k, block in enumerate(blocks):
-            evaluation = Candidates(design, table, screws, supports, spans, _KEYS, block,
-                                    out=margins)
+            evaluation = Candidates(design, table, screws, supports, spans, _KEYS, block)
             declare(evaluation)
-            evaluation.finish()
-            values.take(k, evaluation)
-            _least_margin(evaluation.by_check, arg[block], best[block])
+            values.take(k, block, evaluation.values)
+            checked.take(k, block, evaluation.checked)
+            part = evaluation.checked
+            _least_margin([(j, dict.__getitem__(part, key)) for j, key in enumerate(_KEYS)
+                           if key in part], arg[block], best[block])
     values.finish(blocks)
-    return margins.reshape(len(_KEYS), -1).T, values, (arg.reshape(-1), best.reshape(-1))
+    checked.finish(blocks)
+    return checked, values, (arg.reshape(-1), best.reshape(-1))
 
 
 def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=None, name=None,
@@ -543,7 +595,7 @@ def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=Non
     if spans is None:
         spans = ((inst.buckling_length, inst.speed_span),)
     spans = np.asarray(spans, dtype=float).reshape(-1, 2)
-    margins, values, governing = _evaluate(ax.design, phases(ax.axis, ax.profile), screws,
+    checked, values, governing = _evaluate(ax.design, phases(ax.axis, ax.profile), screws,
                                            supports, spans, chunk)
     # per candidate: its screw, its supports (shared strings, no copy of the text per
     # candidate) and spans, as the grid's rows (screws) by columns (pair, spans)
@@ -564,7 +616,7 @@ def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=Non
     fits = ((ax.profile.stroke <= longest) & (Lb[None, :n_mountings] <= longest)
             & (Ls[None, :n_mountings] <= longest)).reshape(-1)
     result = SelectionResult(name or ax.name, screws, si, b_sup, v_sup,
-                             Lb, Ls, margins, values, length_ok, inst, ax, fits)
+                             Lb, Ls, _MarginTable(checked), values, length_ok, inst, ax, fits)
     result.__dict__["_governing"] = governing     # the cached property, worked out above
     return result
 
