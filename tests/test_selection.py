@@ -281,3 +281,61 @@ def test_checks_are_named_as_the_report_names_them():
     assert set(frame["governing"]) <= set(CHECK_NAMES.values())
     assert not set(frame["rejected by"]) & (set(KEYS) - set(CHECK_NAMES.values()))
     assert "ball nut DN limit" in set(result.rejections().index)
+
+
+# --- the screen in blocks of candidates ---------------------------------------------------
+
+def test_the_grid_blocks_cover_every_candidate_once():
+    from leadscrew.evaluations import grid_blocks
+    for n_screws, n_mountings, chunk in ((5, 7, None), (5, 7, 35), (5, 7, 14), (5, 7, 15),
+                                         (5, 7, 3), (5, 7, 1), (1, 10, 4), (3, 1, 2)):
+        seen = np.zeros((n_screws, n_mountings), int)
+        blocks = grid_blocks(n_screws, n_mountings, chunk)
+        for rows, cols in blocks:
+            assert chunk is None or seen[rows, cols].size <= chunk
+            seen[rows, cols] += 1
+        assert (seen == 1).all(), (n_screws, n_mountings, chunk)
+        assert len(blocks) == 1 or chunk is not None
+
+
+@pytest.mark.parametrize("chunk", [500, 30])
+def test_a_screen_in_chunks_equals_the_screen_at_once(chunk):
+    """Blocks of several screws (500: six screws of 72 mountings each) and of part of one screw's
+    mountings (30), over ball and
+    thread screws (a block of threads only has no life, one of balls no nut rating): the
+    same margins, quantities, governing checks and ranking as the whole grid at once."""
+    ax = load_case(CASES / "thk_transfer.toml").axis()
+    sel = replace(ax.selection, kinds=("ball", "acme", "trapezoidal"))
+    screws, limits = catalogue_candidates(sel, 1.5)
+    assert {s.kind for s in screws} == {"ball", "acme", "trapezoidal"}
+    spans = [(L, 1.1 * L) for L in np.linspace(0.3, 1.6, 6)]
+    kw = dict(supports=_pairs(ax.installation), spans=spans, max_lengths=limits)
+    whole = screen(ax, screws, chunk=None, **kw)
+    parts = screen(ax, screws, chunk=chunk, **kw)
+    assert whole.count > 20 * chunk and whole.count == parts.count     # many blocks
+    assert np.array_equal(whole.governing, parts.governing)
+    np.testing.assert_allclose(parts.governing_margin, whole.governing_margin, rtol=1e-12)
+    np.testing.assert_allclose(parts.margins, whole.margins, rtol=1e-12, atol=0)
+    assert set(parts.values) == set(whole.values)
+    for key in whole.values:
+        np.testing.assert_allclose(np.broadcast_to(parts.values[key], whole.count),
+                                   np.broadcast_to(whole.values[key], whole.count),
+                                   rtol=1e-12, atol=0, err_msg=key)
+    for unique in (True, False):
+        assert np.array_equal(parts.order(unique), whole.order(unique))
+    assert parts.to_frame(top=30).equals(whole.to_frame(top=30))
+    assert parts.passed_count == whole.passed_count
+
+
+def test_the_margin_table_of_a_screen_is_built_on_first_use():
+    ax = load_case(CASES / "thk_transfer.toml").axis()
+    result = screen(ax)
+    assert "margins" not in vars(result)
+    first = result.order()[0]                  # the ranking does not need the table
+    assert "margins" not in vars(result)
+    table = result.margins
+    assert table.shape == (result.count, len(CHECKS)) and result.margins is table
+    j = KEYS.index("rms_torque")
+    assert table[first, j] == pytest.approx(ax.report().check("rms_torque").margin, abs=1e-12)
+    again = replace(result, min_margin=0.05)   # a copy takes the table as built
+    assert again.margins is table

@@ -67,10 +67,10 @@ BELOW_MINIMUM = "below the minimum margin"
 #: rows of the margin table reduced at a time (SelectionResult._governing): small enough to
 #: stay in the cache
 _BLOCK = 4096
-#: candidates the screen evaluates at a time (screen's ``chunk``): every array of one block
-#: stays in the cache, where the whole grid's temporaries at 10^6 candidates (8 MB each) go
-#: through memory and are allocated and freed afresh
-CHUNK = 65_536
+#: candidates the screen evaluates at a time (screen's ``chunk``): 2 MB per array of a
+#: block. At 10^6 candidates the whole grid at once is as fast; at 5·10^6 its temporaries
+#: (40 MB each) are fresh memory each time and the screen takes ~2.5 times as long
+CHUNK = 262_144
 #: a candidate set this small is sorted outright (_smallest)
 _SORT_OUTRIGHT = 4096
 
