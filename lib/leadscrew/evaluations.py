@@ -450,6 +450,18 @@ class CandidateValues(dict):
     def get(self, key, default=None):
         return self[key] if key in self else default
 
+    def at(self, key, index):
+        """The value of ``key`` for the candidates ``index`` (an array of candidate indices),
+        taken from the compact form: nothing is expanded to every candidate."""
+        x = super().__getitem__(key)
+        index = np.asarray(index, dtype=np.intp)
+        if isinstance(x, float):
+            return np.full(index.shape, x)
+        if np.ndim(x) == 1:
+            return x[index]
+        rows, cols = np.divmod(index, self.shape[1])
+        return x[rows * (x.shape[0] != 1), cols * (x.shape[1] != 1)]
+
     def table(self, keys):
         """The (candidates, keys) table of these values, one column per key (NaN for a key
         without values), each column contiguous (the table is the transpose of one row per

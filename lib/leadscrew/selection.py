@@ -399,9 +399,16 @@ class SelectionResult:
                                  ("rms_torque", "torque", "RMS torque")):
             if key in self.values:
                 frame[f"{label} [{us.label(kind)}]"] = us.to_display(
-                    np.asarray(self.values[key])[idx], kind)
+                    self._values_at(key, idx), kind)
         frame.index = pd.RangeIndex(1, len(frame) + 1, name="rank")
         return frame
+
+    def _values_at(self, key, idx):
+        """The values of quantity ``key`` for the candidates ``idx`` (a screen's values are
+        read from their compact form, not expanded to every candidate)."""
+        if hasattr(self.values, "at"):
+            return self.values.at(key, idx)
+        return np.asarray(self.values[key])[idx]
 
     def summary(self, unique=True):
         """The line that heads a ranking (``python -m leadscrew select`` and notebook 07 show
