@@ -43,15 +43,18 @@ class Evaluation:
         self._phases = {}
 
     # the duty cycle
+    #: the phase table's own columns: from the table, or from each phase
+    _PHASE_COLUMNS = {
+        "force": lambda t: t.forces, "time": lambda t: t.times,
+        "distance": lambda t: t.distances,
+        "direction": lambda t: np.array([p.direction for p in t], float),
+        "acceleration": lambda t: np.array([p.acceleration for p in t]),
+        "max_speed": lambda t: np.array([p.max_speed for p in t])}
+
     def phase(self, name):
-        """A column of the phase table (one value per phase)."""
+        """A column of the phase table (one value per phase), worked out on first use."""
         if name not in self._phases:
-            t = self.table
-            self._phases[name] = {
-                "force": t.forces, "time": t.times, "distance": t.distances,
-                "direction": np.array([p.direction for p in t], float),
-                "acceleration": np.array([p.acceleration for p in t]),
-                "max_speed": np.array([p.max_speed for p in t])}[name]
+            self._phases[name] = self._PHASE_COLUMNS[name](self.table)
         return self._phases[name]
 
     def phase_column(self, key, fn):
