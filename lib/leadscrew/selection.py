@@ -381,7 +381,7 @@ class SelectionResult:
         sc = self.screws
         gov = np.array(_NAMES, dtype=object)[self.governing[idx]]
         L = us.label("length")
-        frame = pd.DataFrame({
+        columns = {
             "designation": [sc[j].designation for j in s],
             "kind": [sc[j].kind for j in s],
             f"lead [{L}]": [us.to_display(sc[j].lead, "length") for j in s],
@@ -393,15 +393,14 @@ class SelectionResult:
             "margin": self.governing_margin[idx],
             "passed": self.passed[idx] if idx.size else np.zeros(0, bool),
             "rejected by": self.rejected_by(idx),
-        })
+        }
         for key, kind, label in (("max_screw_speed", "speed", "screw speed"),
                                  ("life_hours", "hours", "life"),
                                  ("rms_torque", "torque", "RMS torque")):
             if key in self.values:
-                frame[f"{label} [{us.label(kind)}]"] = us.to_display(
+                columns[f"{label} [{us.label(kind)}]"] = us.to_display(
                     self._values_at(key, idx), kind)
-        frame.index = pd.RangeIndex(1, len(frame) + 1, name="rank")
-        return frame
+        return pd.DataFrame(columns, index=pd.RangeIndex(1, idx.size + 1, name="rank"))
 
     def _values_at(self, key, idx):
         """The values of quantity ``key`` for the candidates ``idx`` (a screen's values are
@@ -431,13 +430,10 @@ class SelectionResult:
         """How many candidates each check rejects (``unique``: how many screws, each judged
         on its best mounting), the most first; equal counts by name."""
         import pandas as pd
-        r = self.rejected_by()
-        if unique:
-            r = r[self.best_mountings()]
-        r = r[r != ""]
-        counts = pd.Series(r, dtype=object).value_counts()
-        counts = counts.iloc[np.lexsort((counts.index.to_numpy(dtype=str),
-                                         -counts.to_numpy()))]
+        r = self.rejected_by(self.best_mountings() if unique else None)
+        names, counts = np.unique(r[r != ""].astype(str), return_counts=True)
+        first = np.lexsort((names, -counts))
+        counts = pd.Series(counts[first], index=pd.Index(names[first], dtype=object))
         return counts.rename_axis("rejected by").rename("screws" if unique else "candidates")
 
     def by_screw(self, units="metric"):

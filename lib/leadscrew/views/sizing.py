@@ -369,18 +369,28 @@ class SizingView(SectionView):
         self._show_phases(r["report"])
         self._name_file(r)
 
-    def _label(self, sel, i, rank):
+    def _label(self, sel, i, rank, verdicts=None):
+        """The drop-down's text of candidate ``i`` at ``rank``; ``verdicts``: the
+        :meth:`_verdicts` of the candidates shown, worked out once for all of them."""
         screw = sel.screws[int(sel.screw_index[i])]
-        gov = sel.governing_margin[i]
-        name = sel.governing_names[i]
-        if sel.passed[i]:
-            verdict = f"pass, governing {name} {percent_text(gov)}"
-        elif sel.below_minimum[i]:
-            verdict = f"{BELOW_MINIMUM}: {name} {percent_text(gov)}"
-        else:
-            verdict = f"FAIL: {sel.rejected_by()[i]} {percent_text(gov)}"
+        status, name, why = (verdicts or self._verdicts(sel, [i]))[i]
+        gov = percent_text(sel.governing_margin[i])
+        verdict = {"pass": f"pass, governing {name} {gov}",
+                   BELOW_MINIMUM: f"{BELOW_MINIMUM}: {name} {gov}"}.get(status,
+                                                                     f"FAIL: {why} {gov}")
         supp = _pairs_text([(str(sel.buckling_supports[i]), str(sel.speed_supports[i]))])
         return f"{rank}. {screw.designation} · {supp} · {verdict}"
+
+    @staticmethod
+    def _verdicts(sel, shown):
+        """``{candidate: (status, governing check's name, rejected by)}`` for the candidates
+        ``shown``, each per-candidate array of the selection taken once for all of them."""
+        idx = np.asarray(shown, dtype=np.intp)
+        passed, below = sel.passed[idx], sel.below_minimum[idx]
+        names = sel.governing_names[idx] if idx.size else []
+        why = sel.rejected_by(idx)
+        return {int(i): ("pass" if p else BELOW_MINIMUM if b else "fail", n, w)
+                for i, p, b, n, w in zip(idx, passed, below, names, why)}
 
     def _show_candidates(self, r):
         sel, order, chosen = r["selection"], r["order"], r["chosen"]
@@ -388,15 +398,17 @@ class SizingView(SectionView):
         shown = [int(i) for i in order[:self.TOP]]
         if chosen not in shown:
             shown.append(chosen)
+        verdicts = self._verdicts(sel, shown)
         self._picking = True
         try:
             with self.candidate.input.hold_sync():     # options and choice in one message
-                self.candidate.input.options = [(self._label(sel, i, ranks[i]), i)
+                self.candidate.input.options = [(self._label(sel, i, ranks[i], verdicts), i)
                                                 for i in shown]
                 self.candidate.value = chosen
         finally:
             self._picking = False
-        frame = self.candidates_frame(r)
+        # the rows shown only: the ranking's first rows, down to the chosen one's
+        frame = self.candidates_frame(r, top=max(ranks[i] for i in shown))
         top = frame.loc[[ranks[i] for i in shown]]
         counts = sel.rejections(unique=True)
         why = ", ".join(f"{k} {v}" for k, v in counts.items())
@@ -406,11 +418,12 @@ class SizingView(SectionView):
             top, caption=cap, status=("passed",), percent=("margin",), chosen=ranks[chosen],
             number=sig4)
 
-    def candidates_frame(self, r=None):
+    def candidates_frame(self, r=None, top=None):
         """The ranked candidates (:meth:`SelectionResult.to_frame`) in the view's units,
-        without the spans (they are the installation's, the same for every candidate)."""
+        without the spans (they are the installation's, the same for every candidate);
+        ``top``: the first ``top`` only."""
         r = r or self.result
-        frame = r["selection"].to_frame(self.units.name)
+        frame = r["selection"].to_frame(self.units.name, top=top)
         drop = [c for c in frame.columns if c.startswith(("buckling length", "speed span"))]
         return frame.drop(columns=drop)
 
