@@ -191,7 +191,7 @@ class Candidates(Evaluation):
     speed span), in that order (candidate ``(i·P + j)·S + k`` is screw i on pair j and spans
     k): rows of screws, columns of *mountings* (a pair and its spans). ``block`` (a pair of
     slices, :func:`grid_blocks`) evaluates those rows and columns of the grid only, the
-    screen's way of keeping every array of one evaluation small enough to stay in the cache;
+    screen's way of keeping the arrays of one evaluation small on a large grid;
     :attr:`shape` is then the block's. A value of the screw alone is an array of shape
     (screws, 1), one of the mounting alone (1, mountings), so numpy broadcasting computes what
     depends on the screw only once per screw (the drive's phase torques, the life) and the
@@ -207,12 +207,13 @@ class Candidates(Evaluation):
 
     def __init__(self, design, table, screws, supports, spans, keys, block=None):
         super().__init__(design, table)
+        screws = tuple(screws)
         self.supports = supports
         self.spans = np.asarray(spans, float).reshape(-1, 2)
         grid = (len(screws), len(supports) * len(self.spans))
         self.block = block or (slice(0, grid[0]), slice(0, grid[1]))
         rows, cols = (range(*b.indices(size)) for b, size in zip(self.block, grid))
-        self.screws = tuple(screws)[self.block[0]]
+        self.screws = screws[self.block[0]]
         # the support pair and spans of each column
         self._pair, self._span = np.divmod(np.arange(cols.start, cols.stop, cols.step),
                                            len(self.spans))
@@ -223,8 +224,8 @@ class Candidates(Evaluation):
         self.checked = CandidateValues(self.shape)
         self.mask = None
         # every screw's columns (the whole grid's rows), taken for the block's rows
-        self._columns = _columns_of(tuple(screws), design.profile.stroke)
-        self._all_screws = tuple(screws)
+        self._all_screws = screws
+        self._columns = _columns_of(screws, design.profile.stroke)
 
     def _mounting(self, per_pair=None, per_span=None):
         """A row (1, mountings) from values per support pair or per spans pair."""
@@ -392,6 +393,12 @@ def grid_blocks(n_screws, n_mountings, chunk=None):
             for i in range(0, n_screws, rows) for j in range(0, n_mountings, width)]
 
 
+def _in_block(grid, block):
+    """The part of ``grid`` (an array of the whole grid, (screws or 1, mountings or 1)) that
+    holds the candidates of ``block``: its rows and columns, or the one row or column."""
+    return grid[tuple(b if size != 1 else slice(0, 1) for b, size in zip(block, grid.shape))]
+
+
 class CandidateValues(dict):
     """Quantities over candidates by key: kept in their compact (screws, mountings) form,
     given out as one value per candidate (a float where all candidates share it)."""
@@ -408,7 +415,6 @@ class CandidateValues(dict):
         (screws, 1) for a value of the screw alone, (1, mountings) for one of the mounting
         alone (told by the block's broadcasting; a block one row or one column wide keeps
         that row or column). The block of the whole grid is kept as it is."""
-        rows, cols = block
         shape = part.shape
         for key in dict.keys(part):
             x = dict.__getitem__(part, key)
@@ -426,21 +432,16 @@ class CandidateValues(dict):
                 size = tuple(g if (b == 1 or d != 1) else 1
                              for g, b, d in zip(self.shape, shape, x.shape))
                 super().__setitem__(key, np.empty(size))
-            grid = super().__getitem__(key)
-            place = tuple(b if g != 1 else slice(0, 1) for b, g in zip((rows, cols), grid.shape))
-            target = grid[place]
-            target[...] = x
+            _in_block(super().__getitem__(key), block)[...] = x
             self._blocks[key].add(k)
 
     def finish(self, blocks):
         """NaN in the blocks (of ``blocks``, :func:`grid_blocks`) that had no value of a
         quantity (declared for the other blocks' candidates only)."""
         for key, written in self._blocks.items():
-            grid = super().__getitem__(key)
-            for k, (rows, cols) in enumerate(blocks):
+            for k, block in enumerate(blocks):
                 if k not in written:
-                    grid[tuple(b if g != 1 else slice(0, 1)
-                               for b, g in zip((rows, cols), grid.shape))] = np.nan
+                    _in_block(super().__getitem__(key), block)[...] = np.nan
 
     def __getitem__(self, key):
         x = super().__getitem__(key)

@@ -510,18 +510,19 @@ class SizingView(SectionView):
 
     def phase_frame(self, rep=None):
         """The duty cycle of the chosen screw (``rep``: its report) in the view's units."""
+        import pandas as pd
         rep = rep or self.result["report"]
         u = self.units
         frame = rep.phase_table.to_frame()
-        out = frame[[]].copy()
+        columns = {}
         for col, (label, kind) in _PHASE_KINDS.items():
             if col in frame:
                 si = frame[col].to_numpy() * _PHASE_SIZES.get(col, 1.0)
-                out[f"{label} [{u.label(kind)}]"] = u.to_display(si, kind)
+                columns[f"{label} [{u.label(kind)}]"] = u.to_display(si, kind)
         if rep.drive is not None:
-            out[f"motor torque [{u.label('torque')}]"] = u.to_display(rep.drive.torque,
-                                                                       "torque")
-        return out
+            columns[f"motor torque [{u.label('torque')}]"] = u.to_display(rep.drive.torque,
+                                                                           "torque")
+        return pd.DataFrame(columns, index=frame.index)
 
     def _candidate_changed(self, change):
         if self._picking or self.result is None or change["new"] in (None, -1):
