@@ -488,10 +488,10 @@ def _pick_smallest(cand, keys, k):
 
 def _least_margin(checked, arg, best):
     """The governing check of candidates, from ``checked`` (pairs of a check's index and its
-    margins, arrays that broadcast to the candidates' shape): its index into ``arg`` and its
-    margin into ``best`` (arrays of the candidates' shape, filled in place). The least margin;
-    NaN (a check that does not apply) never governs, a candidate without any has index 0 and
-    margin +inf; of equal margins the first check.
+    margins, arrays that broadcast to the candidates' shape, in the checks' order): its index
+    into ``arg`` and its margin into ``best`` (arrays of the candidates' shape, filled in
+    place). The least margin; NaN (a check that does not apply) never governs, a candidate
+    without any has index 0 and margin +inf; of equal margins the first check.
 
     The checks of one compact shape (those of the screw alone: one margin per screw) are
     reduced among themselves first, at that shape, and only their least margin is taken
@@ -543,9 +543,9 @@ def _evaluate(design, table, screws, supports, spans, chunk):
             declare(evaluation)
             values.take(k, block, evaluation.values)
             checked.take(k, block, evaluation.checked)
-            part = evaluation.checked
-            _least_margin([(j, dict.__getitem__(part, key)) for j, key in enumerate(_KEYS)
-                           if key in part], arg[block], best[block])
+            mine = evaluation.checked                 # the block's margins, compact
+            _least_margin([(j, dict.__getitem__(mine, key)) for j, key in enumerate(_KEYS)
+                           if key in mine], arg[block], best[block])
     values.finish(blocks)
     checked.finish(blocks)
     return checked, values, (arg.reshape(-1), best.reshape(-1))
