@@ -255,17 +255,13 @@ class Candidates(Evaluation):
     text = value
 
     def fixity(self, supports, kind, missing=False):
-        conv = self.design.installation.convention_used
-        j = int(supports == "speed_supports")
-        out = []
-        for pair in self.supports:
-            try:
-                out.append(end_fixity_factor(pair[j], kind, conv))
-            except InputError:
-                if not missing:
-                    raise
-                out.append(np.nan)
-        return self._mounting(per_pair=np.array(out, float))
+        args = (self.supports, int(supports == "speed_supports"), kind,
+                self.design.installation.convention_used, missing)
+        try:
+            factors = _shared_fixities(*args, os.environ.get("LEADSCREW_DATA"))
+        except TypeError:                   # supports not hashable (a list)
+            factors = _fixities(*args)
+        return self._mounting(per_pair=factors)
 
     # conditions and values
     @staticmethod
@@ -357,6 +353,28 @@ def _columns_of(screws, stroke):
 @functools.lru_cache(maxsize=16)
 def _shared_columns(screws, stroke, data):
     return {}
+
+
+def _fixities(pairs, j, kind, convention, missing):
+    """The end-fixity factor for ``kind`` of support ``j`` of each of the support ``pairs``, a
+    read-only array; NaN where the convention has none when ``missing``, else that raises."""
+    out = []
+    for pair in pairs:
+        try:
+            out.append(end_fixity_factor(pair[j], kind, convention))
+        except InputError:
+            if not missing:
+                raise
+            out.append(np.nan)
+    factors = np.array(out, float)
+    factors.flags.writeable = False
+    return factors
+
+
+@functools.lru_cache(maxsize=64)
+def _shared_fixities(pairs, j, kind, convention, missing, data):
+    """:func:`_fixities`, kept between screens (the factors are read from a table)."""
+    return _fixities(pairs, j, kind, convention, missing)
 
 
 def _screw_column(screws, stroke, field):
