@@ -339,3 +339,20 @@ def test_the_margin_table_of_a_screen_is_built_on_first_use():
     assert table[first, j] == pytest.approx(ax.report().check("rms_torque").margin, abs=1e-12)
     again = replace(result, min_margin=0.05)   # a copy takes the table as built
     assert again.margins is table
+
+
+def test_the_screw_inputs_kept_between_screens_follow_the_stroke():
+    """The per-screw inputs a screen keeps for the next screen of the same screws (the
+    catalogue's lookups) are kept per stroke: the accuracy class's lead deviation grows with
+    it, and the second screen's accuracy margins are its own reports'."""
+    ax = load_case(CASES / "vertical_axis.toml").axis()
+    first = screen(ax)
+    longer = replace(ax, profile=replace(ax.profile, stroke=2 * ax.profile.stroke))
+    again = screen(longer)
+    j = KEYS.index("accuracy")
+    assert not np.allclose(first.margins[:, j], again.margins[:, j], equal_nan=True)
+    rated = np.flatnonzero(again.fits & ~np.isnan(again.margins[:, j]))
+    assert rated.size
+    for i in rated[:5]:
+        assert again.margins[i, j] == pytest.approx(again.report(i).check("accuracy").margin,
+                                                    rel=1e-12, abs=1e-12)
