@@ -347,7 +347,7 @@ def test_the_screw_inputs_kept_between_screens_follow_the_stroke():
     it, and the second screen's accuracy margins are its own reports'."""
     ax = load_case(CASES / "vertical_axis.toml").axis()
     first = screen(ax)
-    longer = replace(ax, profile=replace(ax.profile, stroke=2 * ax.profile.stroke))
+    longer = replace(ax, profile=replace(ax.profile, stroke=1.3 * ax.profile.stroke))
     again = screen(longer)
     j = KEYS.index("accuracy")
     assert not np.allclose(first.margins[:, j], again.margins[:, j], equal_nan=True)
