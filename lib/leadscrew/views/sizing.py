@@ -375,9 +375,12 @@ class SizingView(SectionView):
         screw = sel.screws[int(sel.screw_index[i])]
         status, name, why = (verdicts or self._verdicts(sel, [i]))[i]
         gov = percent_text(sel.governing_margin[i])
-        verdict = {"pass": f"pass, governing {name} {gov}",
-                   BELOW_MINIMUM: f"{BELOW_MINIMUM}: {name} {gov}"}.get(status,
-                                                                     f"FAIL: {why} {gov}")
+        if status == "pass":
+            verdict = f"pass, governing {name} {gov}"
+        elif status == BELOW_MINIMUM:
+            verdict = f"{BELOW_MINIMUM}: {name} {gov}"
+        else:
+            verdict = f"FAIL: {why} {gov}"
         supp = _pairs_text([(str(sel.buckling_supports[i]), str(sel.speed_supports[i]))])
         return f"{rank}. {screw.designation} · {supp} · {verdict}"
 
@@ -387,8 +390,7 @@ class SizingView(SectionView):
         ``shown``, each per-candidate array of the selection taken once for all of them."""
         idx = np.asarray(shown, dtype=np.intp)
         passed, below = sel.passed[idx], sel.below_minimum[idx]
-        names = sel.governing_names[idx] if idx.size else []
-        why = sel.rejected_by(idx)
+        names, why = sel.governing_names[idx], sel.rejected_by(idx)
         return {int(i): ("pass" if p else BELOW_MINIMUM if b else "fail", n, w)
                 for i, p, b, n, w in zip(idx, passed, below, names, why)}
 
