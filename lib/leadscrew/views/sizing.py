@@ -2,6 +2,7 @@
 or three side by side, the sizing sheet of the chosen screw, the downloads)."""
 
 import html
+import re
 from dataclasses import replace
 from pathlib import Path
 
@@ -33,6 +34,16 @@ _PHASE_KINDS = {"time [s]": ("time", "time"), "distance [m]": ("distance", "leng
                 "mean screw speed [rpm]": ("mean screw speed", "speed")}
 #: size of one unit of those columns in SI (the screw speed column is in rpm)
 _PHASE_SIZES = {"mean screw speed [rpm]": rpm}
+
+
+_STYLE = re.compile(r"<style>.*?</style>", re.S)
+
+
+def _bare(text):
+    """A table's HTML without its style sheets: the view shows them once (``SizingView.css``),
+    not again in each table it replaces on every change (the browser restyles its whole page
+    for each style sheet that comes and goes)."""
+    return _STYLE.sub("", text)
 
 
 def _pairs_text(pairs):
@@ -87,6 +98,8 @@ class SizingView(SectionView):
         self.compare_table = widgets.HTML()
         self.compare_table.add_class("ls-compare")
         self._compare_keys = None    # the picks, by (designation, supports); None: ranks 1, 2
+        #: the style sheets of the view's tables, shown once (the tables come without them)
+        self.css = widgets.HTML(TABLE_CSS + WIDE_CSS)
         self.candidates_table = widgets.HTML()
         self.candidates_table.add_class("ls-candidates")
         self.phase_table = widgets.HTML()
@@ -360,8 +373,8 @@ class SizingView(SectionView):
         rep = r["report"]
         verdict = "passes every check" if rep.passed else "fails"
         rank = int(np.nonzero(r["order"] == r["chosen"])[0][0]) + 1
-        return render_table(rows, self.units, highlight=self._governing,
-                            caption=f"Sizing sheet: {rep.name} (rank {rank}), {verdict}")
+        return _bare(render_table(rows, self.units, highlight=self._governing,
+                                  caption=f"Sizing sheet: {rep.name} (rank {rank}), {verdict}"))
 
     def draw(self, x, r):
         self._show_candidates(r)
@@ -416,9 +429,9 @@ class SizingView(SectionView):
         why = ", ".join(f"{k} {v}" for k, v in counts.items())
         cap = (f"{sel.summary()}. The top {len(shown)} (passing first, smallest screw first)"
                + (f"; screws rejected by: {why}" if why else ""))
-        self.candidates_table.value = WIDE_CSS + render_frame(
+        self.candidates_table.value = _bare(render_frame(
             top, caption=cap, status=("passed",), percent=("margin",), chosen=ranks[chosen],
-            number=sig4)
+            number=sig4))
 
     def candidates_frame(self, r=None, top=None):
         """The ranked candidates (:meth:`SelectionResult.to_frame`) in the view's units,
@@ -490,11 +503,11 @@ class SizingView(SectionView):
     def _render_compare(self, r):
         cmp = self.comparison(r)
         if cmp is None:
-            self.compare_table.value = TABLE_CSS + (
+            self.compare_table.value = (
                 "<div class='ls-note'>Pick two or three candidates above to see every check "
                 "of each side by side.</div>")
             return
-        self.compare_table.value = render_comparison(cmp, self._compare_subtitles(r))
+        self.compare_table.value = _bare(render_comparison(cmp, self._compare_subtitles(r)))
 
     def _compare_changed(self, change):
         if self._picking or self.result is None:
@@ -506,9 +519,9 @@ class SizingView(SectionView):
             self._render_compare(self.result)
 
     def _show_phases(self, rep):
-        self.phase_table.value = render_frame(
+        self.phase_table.value = _bare(render_frame(
             self.phase_frame(rep),
-            caption="Duty cycle of the chosen screw: the eight phases of a round trip")
+            caption="Duty cycle of the chosen screw: the eight phases of a round trip"))
 
     def phase_frame(self, rep=None):
         """The duty cycle of the chosen screw (``rep``: its report) in the view's units."""
@@ -674,6 +687,7 @@ class SizingView(SectionView):
         mount = widgets.VBox([c[n].widget for n in ("buckling_length", "speed_span",
                                                      "supports", "kinds", "min_margin")])
         return widgets.VBox([
+            self.css,
             head("1 · The case and its requirements"),
             widgets.HBox([self.case_choice.widget, self.upload],
                          layout=widgets.Layout(flex_flow="row wrap", align_items="center",
