@@ -99,7 +99,7 @@ class SizingView(SectionView):
         self.compare_table.add_class("ls-compare")
         self._compare_keys = None    # the picks, by (designation, supports); None: ranks 1, 2
         #: the style sheets of the view's tables, shown once (the tables come without them)
-        self.css = widgets.HTML(TABLE_CSS + WIDE_CSS)
+        self.css = widgets.HTML(TABLE_CSS + WIDE_CSS, layout=widgets.Layout(display="none"))
         self.candidates_table = widgets.HTML()
         self.candidates_table.add_class("ls-candidates")
         self.phase_table = widgets.HTML()
