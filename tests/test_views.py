@@ -539,6 +539,24 @@ def test_sizing_view_phase_table_is_the_duty_cycle():
     assert "motor torque [N·m]" in shown
 
 
+def test_sizing_view_screens_again_only_when_an_input_changes():
+    """A unit toggle shows the same screen in other units (the inputs in SI are the same);
+    a changed input, and a candidate picked, screen again."""
+    v = views.SizingView(case=example("thk_transfer.toml"))
+    r = v.result
+    v.unit_toggle.value = "inch"
+    assert v.result is r and "lbf" in v.table.value
+    v.unit_toggle.value = "metric"
+    assert v.result is r
+    v.controls["mass"].value = 120.0
+    assert v.result is not r and v.result["axis_case"].axis.mass == pytest.approx(120.0)
+    r = v.result
+    v.candidate.value = int(r["order"][1])            # a pick: the screen is kept for it
+    assert v.result["chosen"] == int(r["order"][1])
+    v.unit_toggle.value = "inch"
+    assert v.result["chosen"] == int(r["order"][1])   # the pick stays across the toggle
+
+
 def test_a_replaced_slider_and_the_browser_snap_cannot_change_an_input():
     """What a browser sends back (a slider snapped to its grid, a slider the toggle replaced)
     is not the user: the value in SI stays what it was, across any number of toggles."""

@@ -105,6 +105,7 @@ class SizingView(SectionView):
         self.phase_table = widgets.HTML()
         self.phase_table.add_class("ls-phases")
         self._pick = None            # (designation, buckling supports, speed supports) chosen
+        self._computed = None        # (case, its axis, inputs and pick; compute's result)
         self._auto_name = "sizing.xlsx"     # the file name the view proposes
         self._picking = False
         self._set_axis_options(axis)
@@ -326,6 +327,17 @@ class SizingView(SectionView):
         return hit
 
     def compute(self, x):
+        """The screen of the edited axis, its ranking, the chosen candidate and its report.
+        The same inputs, case, axis and pick give the result before again (a unit toggle
+        changes only how it is shown)."""
+        key = (self.axis_choice.value, tuple(sorted(x.items())), self._pick)
+        case = self.case
+        if self._computed is None or self._computed[0] is not case or \
+                self._computed[1] != key:
+            self._computed = (case, key, self._compute(x))
+        return self._computed[2]
+
+    def _compute(self, x):
         edited = self.edited_axis_case(x)
         sel = screen(edited)
         order = sel.order()
