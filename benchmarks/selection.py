@@ -19,11 +19,12 @@ accuracy where they apply), so the ratios understate its lead rather than inflat
 At ~1,000 candidates the loops are timed in full (medians); at 100,000 on a random sample of
 the candidates, in chunks, the median chunk's time per candidate scaled to the full count (the
 cost per candidate does not depend on the count; the hoisted loop's once-per-screw part is
-timed in full). The screen is also timed at ~1,000,000 candidates, in its blocks of
-``selection.CHUNK`` candidates (the default) against the whole grid at once (``chunk=None``),
-the two alternated (medians; each result kept until the next is made, as a caller does), and
-the dense margin table of that result, which a screen builds only when it is first asked for
-(``result.margins``; the ranking does not need it). Then the ranking table's first rows at
+timed in full). The screen is also timed at ~1,000,000 candidates (the default, at once: the
+grid is smaller than ``selection.CHUNK``) against the same grid in blocks of ``BLOCKS``
+candidates (``chunk=``, what a larger grid does), the two alternated (medians; each result
+kept until the next is made, as a caller does), and the dense margin table of that result,
+which a screen builds only when it is first asked for (``result.margins``; the ranking does
+not need it). Then the ranking table's first rows at
 that size (what ``candidate_table`` and notebook 07 show): ``to_frame(top=20)``, built from
 those rows' indices alone, against the plain ``to_frame().head(20)``. Issue 12's targets,
 printed beside the times: 1e6 candidates <= 0.5 s, the frame of the top rows <= 50 ms.
@@ -42,7 +43,7 @@ from leadscrew.data import data_dir, material
 from leadscrew.drive import drive_torques, screw_inertia
 from leadscrew.life import equivalent_load, life_hours, life_revolutions, mean_speed
 from leadscrew.motion import phases
-from leadscrew.selection import CHECKS, CHUNK, catalogue_candidates, screen
+from leadscrew.selection import CHECKS, catalogue_candidates, screen
 from leadscrew.speed import allowable_speed, critical_speed_article, critical_speed_beam, \
     dn_speed_limit, screw_speed
 from leadscrew.thrust import buckling_load_article, buckling_load_euler, root_section_load, \
@@ -52,6 +53,7 @@ SPANS = (7, 700, 7000)          # x 72 screws x 2 support pairs: 1,008 / 100,800
 LOOP_SAMPLE = 5_000             # candidates of the 100,000 the loops are timed on ...
 LOOP_CHUNK = 1_000              # ... in chunks of this many (the median chunk counts)
 TOP = 20                        # rows of the ranking kept
+BLOCKS = 131_072                # candidates per block of the 10^6 screen in blocks
 LOOP_CHECKS = ("buckling", "root_section", "critical_speed", "dn_limit", "static_safety", "life",
                "peak_torque", "rms_torque", "motor_speed", "inertia_ratio")
 
@@ -208,16 +210,16 @@ def main():
               f"{t_hoisted:>11.2f} s{t_hoisted / t_screen:>7.0f}x   {how}")
 
     spans, _ = grid(screws, pairs, SPANS[2])
-    (t_big, t_once), (result, at_once) = alternated(
+    (t_big, t_blocks), (result, in_blocks) = alternated(
         [lambda: screen(ax, screws, supports=pairs, spans=spans),
-         lambda: screen(ax, screws, supports=pairs, spans=spans, chunk=None)], 5)
+         lambda: screen(ax, screws, supports=pairs, spans=spans, chunk=BLOCKS)], 5)
     t0 = time.perf_counter()
     table = result.margins                  # the dense table, built on this first use
     t_table = time.perf_counter() - t0
-    if not (np.array_equal(table, at_once.margins, equal_nan=True)
-            and np.array_equal(result.order(), at_once.order())):
-        raise RuntimeError("the screen in chunks differs from the screen at once")
-    del at_once, table
+    if not (np.array_equal(table, in_blocks.margins, equal_nan=True)
+            and np.array_equal(result.order(), in_blocks.order())):
+        raise RuntimeError("the screen in blocks differs from the screen at once")
+    del in_blocks, table
     # the ranking table as candidate_table and notebook 07 build it: the first TOP rows only
     # (to_frame(top=...)), against the plain way, the whole ranked table cut with .head()
     # (the same rows; checked). Each timed on the screen's result as returned (its governing
@@ -229,8 +231,8 @@ def main():
     if not (frame.equals(head) and every.equals(every_head)):
         raise RuntimeError("to_frame(top=N) differs from to_frame().head(N)")
     print(f"   screen of {result.count:,} candidates: {t_big * 1e3:7.0f} ms   "
-          f"({t_big / result.count * 1e9:.0f} ns each; target <= 500 ms) in chunks of "
-          f"{CHUNK:,}; at once (chunk=None) {t_once * 1e3:.0f} ms")
+          f"({t_big / result.count * 1e9:.0f} ns each; target <= 500 ms); in blocks of "
+          f"{BLOCKS:,} {t_blocks * 1e3:.0f} ms")
     print(f"   its margin table (result.margins, built on first use): {t_table * 1e3:5.0f} ms")
     print(f"   to_frame(top={TOP}) of them: {t_frame * 1e3:7.1f} ms   against "
           f"to_frame().head({TOP}) {t_head * 1e3:6.0f} ms ({t_head / t_frame:.0f}x; each screw "

@@ -67,10 +67,11 @@ BELOW_MINIMUM = "below the minimum margin"
 #: rows of the margin table reduced at a time (SelectionResult._governing): small enough to
 #: stay in the cache
 _BLOCK = 4096
-#: candidates the screen evaluates at a time (screen's ``chunk``): 2 MB per array of a
-#: block. At 10^6 candidates the whole grid at once is as fast; at 5·10^6 its temporaries
-#: (40 MB each) are fresh memory each time and the screen takes ~2.5 times as long
-CHUNK = 262_144
+#: candidates the screen evaluates at a time (screen's ``chunk``), arrays of at most 8 MB: a
+#: grid up to that size at once, the fastest (each block's values are copied into the grid's);
+#: a larger one in blocks, whose temporaries the allocator reuses instead of mapping fresh
+#: memory for each (5·10^6 candidates: at once 0.5-3.2 s, in blocks 0.44-1.1 s, measured)
+CHUNK = 2 ** 20
 #: a candidate set this small is sorted outright (_smallest)
 _SORT_OUTRIGHT = 4096
 
