@@ -356,3 +356,20 @@ def test_the_screw_inputs_kept_between_screens_follow_the_stroke():
     for i in rated[:5]:
         assert again.margins[i, j] == pytest.approx(again.report(i).check("accuracy").margin,
                                                     rel=1e-12, abs=1e-12)
+
+
+def test_values_at_some_candidates_are_those_of_every_candidate():
+    """CandidateValues.at (what to_frame reads its rows' quantities with) gives, from the
+    compact values, what indexing them expanded to every candidate gives."""
+    ax = load_case(CASES / "thk_transfer.toml").axis()
+    result = screen(ax, spans=[(0.5, 0.6), (1.1, 1.1), (1.4, 1.5)],
+                    supports=_pairs(ax.installation))
+    idx = np.random.default_rng(3).choice(result.count, 25)
+    compact = [k for k in result.values if not isinstance(dict.get(result.values, k), float)
+               and np.ndim(dict.get(result.values, k)) == 2]
+    assert {1, result.count // len(result.screws)} <= {
+        np.shape(dict.get(result.values, k))[1] for k in compact}   # per screw, per candidate
+    for key in list(result.values):
+        at = result.values.at(key, idx)
+        assert np.array_equal(at, np.broadcast_to(result.values[key], result.count)[idx],
+                              equal_nan=True), key
