@@ -42,7 +42,7 @@ import numpy as np
 
 from .catalogue import catalogue
 from .errors import InputError
-from .evaluations import Candidates
+from .evaluations import Candidates, CandidateValues, grid_blocks
 from .model import CHECK_DECLARATIONS, declare
 from .motion import phases
 from .sizing import Installation
@@ -67,6 +67,11 @@ BELOW_MINIMUM = "below the minimum margin"
 #: rows of the margin table reduced at a time (SelectionResult._governing): small enough to
 #: stay in the cache
 _BLOCK = 4096
+#: candidates the screen evaluates at a time (screen's ``chunk``), arrays of at most 8 MB: a
+#: grid up to that size at once, the fastest (each block's values are copied into the grid's);
+#: a larger one in blocks, whose temporaries the allocator reuses instead of mapping fresh
+#: memory for each (5·10^6 candidates: at once 0.5-3.2 s, in blocks 0.44-1.1 s, measured)
+CHUNK = 2 ** 20
 #: a candidate set this small is sorted outright (_smallest)
 _SORT_OUTRIGHT = 4096
 
@@ -124,7 +129,8 @@ class SelectionResult:
     """The screened candidates: margins of every check, the governing check, pass or fail.
 
     Arrays run over candidates. ``margins[:, j]`` is the margin of check ``CHECKS[j]`` (NaN
-    where the check does not apply to that candidate). ``governing`` indexes ``CHECKS``.
+    where the check does not apply to that candidate); a screen's table is built when first
+    asked for (:class:`_MarginTable`). ``governing`` indexes ``CHECKS``.
     """
 
     name: str
@@ -145,6 +151,18 @@ class SelectionResult:
     #: the least governing margin a candidate must have to pass (a fraction, >= 0); None: the
     #: axis' ``[selection] min_margin`` (0 without an axis case)
     min_margin: float = None
+
+    def __post_init__(self):
+        if isinstance(self.margins, _MarginTable):
+            self._margin_table = self.margins      # the table is built when first asked for
+            del self.margins
+
+    def __getattr__(self, name):
+        # only for an attribute not found: the margin table of a screen, on first use
+        if name == "margins" and "_margin_table" in self.__dict__:
+            self.margins = self.__dict__.pop("_margin_table").dense()
+            return self.margins
+        raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
 
     @property
     def count(self):
@@ -174,20 +192,18 @@ class SelectionResult:
     @functools.cached_property
     def _governing(self):
         """(governing check index, its margin) per candidate: the least margin, NaN (a check
-        that does not apply) counted as +inf, the first check on a tie. Worked out in blocks
-        of rows, so no copy of the whole margin table is made (at 10^6 candidates a copy
-        costs more than the reduction)."""
+        that does not apply) counted as +inf, the first check on a tie
+        (:func:`_least_margin`). Worked out in blocks of rows, so no copy of the whole margin
+        table is made (at 10^6 candidates a copy costs more than the reduction). The screen
+        works it out block by block as it goes and gives it to its result."""
         M = np.asarray(self.margins, dtype=float)
         n = M.shape[0]
         arg = np.zeros(n, np.intp)
         best = np.full(n, np.inf)
         if M.ndim == 2 and M.shape[1]:
             for i in range(0, n, _BLOCK):
-                blk = M[i:i + _BLOCK]
-                m = np.where(np.isnan(blk), np.inf, blk)
-                a = m.argmin(axis=1)
-                arg[i:i + _BLOCK] = a
-                best[i:i + _BLOCK] = np.take_along_axis(m, a[:, None], 1)[:, 0]
+                _least_margin(enumerate(M[i:i + _BLOCK].T), arg[i:i + _BLOCK],
+                              best[i:i + _BLOCK])
         return arg, best
 
     @property
@@ -366,7 +382,7 @@ class SelectionResult:
         sc = self.screws
         gov = np.array(_NAMES, dtype=object)[self.governing[idx]]
         L = us.label("length")
-        frame = pd.DataFrame({
+        columns = {
             "designation": [sc[j].designation for j in s],
             "kind": [sc[j].kind for j in s],
             f"lead [{L}]": [us.to_display(sc[j].lead, "length") for j in s],
@@ -378,15 +394,21 @@ class SelectionResult:
             "margin": self.governing_margin[idx],
             "passed": self.passed[idx] if idx.size else np.zeros(0, bool),
             "rejected by": self.rejected_by(idx),
-        })
+        }
         for key, kind, label in (("max_screw_speed", "speed", "screw speed"),
                                  ("life_hours", "hours", "life"),
                                  ("rms_torque", "torque", "RMS torque")):
             if key in self.values:
-                frame[f"{label} [{us.label(kind)}]"] = us.to_display(
-                    np.asarray(self.values[key])[idx], kind)
-        frame.index = pd.RangeIndex(1, len(frame) + 1, name="rank")
-        return frame
+                columns[f"{label} [{us.label(kind)}]"] = us.to_display(
+                    self._values_at(key, idx), kind)
+        return pd.DataFrame(columns, index=pd.RangeIndex(1, idx.size + 1, name="rank"))
+
+    def _values_at(self, key, idx):
+        """The values of quantity ``key`` for the candidates ``idx`` (a screen's values are
+        read from their compact form, not expanded to every candidate)."""
+        if hasattr(self.values, "at"):
+            return self.values.at(key, idx)
+        return np.asarray(self.values[key])[idx]
 
     def summary(self, unique=True):
         """The line that heads a ranking (``python -m leadscrew select`` and notebook 07 show
@@ -409,13 +431,10 @@ class SelectionResult:
         """How many candidates each check rejects (``unique``: how many screws, each judged
         on its best mounting), the most first; equal counts by name."""
         import pandas as pd
-        r = self.rejected_by()
-        if unique:
-            r = r[self.best_mountings()]
-        r = r[r != ""]
-        counts = pd.Series(r, dtype=object).value_counts()
-        counts = counts.iloc[np.lexsort((counts.index.to_numpy(dtype=str),
-                                         -counts.to_numpy()))]
+        r = self.rejected_by(self.best_mountings() if unique else None)
+        names, counts = np.unique(r[r != ""].astype(str), return_counts=True)
+        first = np.lexsort((names, -counts))
+        counts = pd.Series(counts[first], index=pd.Index(names[first], dtype=object))
         return counts.rename_axis("rejected by").rename("screws" if unique else "candidates")
 
     def by_screw(self, units="metric"):
@@ -424,6 +443,20 @@ class SelectionResult:
 
     def _repr_html_(self):
         return self.to_frame(top=20).to_html(float_format=lambda x: f"{x:.4g}")
+
+
+class _MarginTable:
+    """The screen's margins as it keeps them: each check's margins over the grid in compact
+    form (:class:`~leadscrew.evaluations.CandidateValues`: a check of the screw alone is one
+    value per screw). :meth:`dense` is the (candidates, checks) table of
+    :attr:`SelectionResult.margins`, built only when that is first asked for: the ranking,
+    its tables and the views never need it, and at 10^6 candidates it is 145 MB to write."""
+
+    def __init__(self, checked):
+        self.checked = checked
+
+    def dense(self):
+        return self.checked.table(_KEYS)
 
 
 def _smallest(cand, keys, k=None):
@@ -454,16 +487,73 @@ def _pick_smallest(cand, keys, k):
     return np.concatenate([below, tied])
 
 
-def _grid(screws, supports, spans):
-    """Cartesian product screws × supports × spans as flat arrays."""
-    nS, nP, nL = len(screws), len(supports), len(spans)
-    s = np.repeat(np.arange(nS), nP * nL)
-    p = np.tile(np.repeat(np.arange(nP), nL), nS)
-    k = np.tile(np.arange(nL), nS * nP)
-    return s, p, k
+def _least_margin(checked, arg, best):
+    """The governing check of candidates, from ``checked`` (pairs of a check's index and its
+    margins, arrays that broadcast to the candidates' shape, in the checks' order): its index
+    into ``arg`` and its margin into ``best`` (arrays of the candidates' shape, filled in
+    place). The least margin; NaN (a check that does not apply) never governs, a candidate
+    without any has index 0 and margin +inf; of equal margins the first check.
+
+    The checks of one compact shape (those of the screw alone: one margin per screw) are
+    reduced among themselves first, at that shape, and only their least margin is taken
+    over every candidate."""
+    arg[...] = 0
+    best[...] = np.inf
+    by_shape = {}
+    for j, m in checked:
+        m = np.asarray(m, float)
+        by_shape.setdefault(m.shape, []).append((j, m))
+    less = np.empty(best.shape, bool)
+    for j, m in by_shape.pop(best.shape, ()):     # in the checks' order: less is enough
+        np.less(m, best, out=less)
+        np.copyto(best, m, where=less)
+        np.copyto(arg, j, where=less)
+    for shape, group in by_shape.items():
+        a, b = np.zeros(shape, np.intp), np.full(shape, np.inf)
+        for j, m in group:
+            _take_less(a, b, j, m)
+        _take_less(arg, best, a, b)
 
 
-def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=None, name=None):
+def _take_less(arg, best, index, margin):
+    """Where (``margin``, ``index``) is less than (``best``, ``arg``) — a smaller margin, or
+    the same from an earlier check — take it (in place; a NaN margin is never less)."""
+    less = margin < best
+    less |= (margin == best) & (index < arg)
+    np.copyto(best, margin, where=less)
+    np.copyto(arg, index, where=less)
+
+
+def _evaluate(design, table, screws, supports, spans, chunk):
+    """The declared sizing over the grid ``screws`` × (``supports`` × ``spans``), in blocks of
+    at most ``chunk`` candidates (None: at once, :func:`~leadscrew.evaluations.grid_blocks`).
+
+    Returns ``(checked, values, governing)``: the margins of each check some candidate has
+    and the quantities, both over the grid in compact form
+    (:class:`~leadscrew.evaluations.CandidateValues`), and the governing check and margin per
+    candidate (:func:`_least_margin`, worked out on each block's margins as they come). Each
+    candidate's numbers are the same, whatever the blocks: every operation of the
+    declaration is element by element over candidates."""
+    shape = (len(screws), len(supports) * len(spans))
+    arg, best = np.empty(shape, np.intp), np.empty(shape)
+    checked, values = CandidateValues(shape), CandidateValues(shape)
+    blocks = grid_blocks(*shape, chunk)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        for k, block in enumerate(blocks):
+            evaluation = Candidates(design, table, screws, supports, spans, _KEYS, block)
+            declare(evaluation)
+            values.take(k, block, evaluation.values)
+            checked.take(k, block, evaluation.checked)
+            mine = evaluation.checked                 # the block's margins, compact
+            _least_margin([(j, dict.__getitem__(mine, key)) for j, key in enumerate(_KEYS)
+                           if key in mine], arg[block], best[block])
+    values.finish(blocks)
+    checked.finish(blocks)
+    return checked, values, (arg.reshape(-1), best.reshape(-1))
+
+
+def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=None, name=None,
+           chunk=CHUNK):
     """Screen candidate screws for an axis, vectorized over every candidate.
 
     Parameters
@@ -480,6 +570,9 @@ def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=Non
         (buckling length, speed span) pairs [m]; default the installation's
     max_lengths : array, optional
         Longest catalogue shaft of each screw [m] (NaN: not listed)
+    chunk : int or None, optional
+        Candidates evaluated at a time (default :data:`CHUNK`; None: all at once). The
+        results are the same whatever the chunk; a large grid is faster in chunks.
 
     Returns
     -------
@@ -506,30 +599,29 @@ def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=Non
     if spans is None:
         spans = ((inst.buckling_length, inst.speed_span),)
     spans = np.asarray(spans, dtype=float).reshape(-1, 2)
-    si, pi_, ki = _grid(screws, supports, spans)
-    # the declared sizing, evaluated over every candidate at once (one row each)
-    evaluation = Candidates(ax.design, phases(ax.axis, ax.profile), screws, supports, spans,
-                            _KEYS)
-    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        declare(evaluation)
-    evaluation.finish()
-    M, values = evaluation.margins, evaluation.values
-    # each candidate's support names, shared strings (no copy of the text per candidate)
-    b_sup = np.array([p[0] for p in supports], dtype=object)[pi_]
-    v_sup = np.array([p[1] for p in supports], dtype=object)[pi_]
-    Lb, Ls = spans[ki, 0], spans[ki, 1]
+    checked, values, governing = _evaluate(ax.design, phases(ax.axis, ax.profile), screws,
+                                           supports, spans, chunk)
+    # per candidate: its screw, its supports (shared strings, no copy of the text per
+    # candidate) and spans, as the grid's rows (screws) by columns (pair, spans)
+    n_mountings = len(supports) * len(spans)
+    si = np.repeat(np.arange(len(screws)), n_mountings)
+    b_sup, v_sup = (np.tile(np.repeat(np.array([p[j] for p in supports], dtype=object),
+                                      len(spans)), len(screws)) for j in (0, 1))
+    Lb, Ls = (np.tile(spans[:, j], len(supports) * len(screws)) for j in (0, 1))
 
+    lengths = np.array([s.length for s in screws])
     length_ok = None
-    lengths = np.array([s.length for s in screws])[si]
     if max_lengths is not None:
-        lim = np.asarray(max_lengths, float)[si]
-        length_ok = np.isnan(lim) | (lengths <= lim + 1e-12)
+        lim = np.asarray(max_lengths, float)
+        length_ok = np.repeat(np.isnan(lim) | (lengths <= lim + 1e-12), n_mountings)
     # the axis must fit on the screw (sizing.check_fits, which the report raises)
     tol = 1 + 1e-12
-    fits = (ax.profile.stroke <= lengths * tol) & (Lb <= lengths * tol) & (Ls <= lengths * tol)
+    longest = lengths[:, None] * tol
+    fits = ((ax.profile.stroke <= longest) & (Lb[None, :n_mountings] <= longest)
+            & (Ls[None, :n_mountings] <= longest)).reshape(-1)
     result = SelectionResult(name or ax.name, screws, si, b_sup, v_sup,
-                             Lb, Ls, M, values, length_ok, inst, ax, fits)
-    result._governing        # the governing check of each candidate is part of the screen
+                             Lb, Ls, _MarginTable(checked), values, length_ok, inst, ax, fits)
+    result.__dict__["_governing"] = governing     # the cached property, worked out above
     return result
 
 

@@ -2,6 +2,7 @@
 or three side by side, the sizing sheet of the chosen screw, the downloads)."""
 
 import html
+import re
 from dataclasses import replace
 from pathlib import Path
 
@@ -33,6 +34,16 @@ _PHASE_KINDS = {"time [s]": ("time", "time"), "distance [m]": ("distance", "leng
                 "mean screw speed [rpm]": ("mean screw speed", "speed")}
 #: size of one unit of those columns in SI (the screw speed column is in rpm)
 _PHASE_SIZES = {"mean screw speed [rpm]": rpm}
+
+
+_STYLE = re.compile(r"<style>.*?</style>", re.S)
+
+
+def _bare(text):
+    """A table's HTML without its style sheets: the view shows them once (``SizingView.css``),
+    not again in each table it replaces on every change (the browser restyles its whole page
+    for each style sheet that comes and goes)."""
+    return _STYLE.sub("", text)
 
 
 def _pairs_text(pairs):
@@ -87,11 +98,14 @@ class SizingView(SectionView):
         self.compare_table = widgets.HTML()
         self.compare_table.add_class("ls-compare")
         self._compare_keys = None    # the picks, by (designation, supports); None: ranks 1, 2
+        #: the style sheets of the view's tables, shown once (the tables come without them)
+        self.css = widgets.HTML(TABLE_CSS + WIDE_CSS, layout=widgets.Layout(display="none"))
         self.candidates_table = widgets.HTML()
         self.candidates_table.add_class("ls-candidates")
         self.phase_table = widgets.HTML()
         self.phase_table.add_class("ls-phases")
         self._pick = None            # (designation, buckling supports, speed supports) chosen
+        self._computed = None        # (case, its axis, inputs and pick; compute's result)
         self._auto_name = "sizing.xlsx"     # the file name the view proposes
         self._picking = False
         self._set_axis_options(axis)
@@ -313,6 +327,17 @@ class SizingView(SectionView):
         return hit
 
     def compute(self, x):
+        """The screen of the edited axis, its ranking, the chosen candidate and its report.
+        The same inputs, case, axis and pick give the result before again (a unit toggle
+        changes only how it is shown)."""
+        key = (self.axis_choice.value, tuple(sorted(x.items())), self._pick)
+        case = self.case
+        if self._computed is None or self._computed[0] is not case or \
+                self._computed[1] != key:
+            self._computed = (case, key, self._compute(x))
+        return self._computed[2]
+
+    def _compute(self, x):
         edited = self.edited_axis_case(x)
         sel = screen(edited)
         order = sel.order()
@@ -360,8 +385,8 @@ class SizingView(SectionView):
         rep = r["report"]
         verdict = "passes every check" if rep.passed else "fails"
         rank = int(np.nonzero(r["order"] == r["chosen"])[0][0]) + 1
-        return render_table(rows, self.units, highlight=self._governing,
-                            caption=f"Sizing sheet: {rep.name} (rank {rank}), {verdict}")
+        return _bare(render_table(rows, self.units, highlight=self._governing,
+                                  caption=f"Sizing sheet: {rep.name} (rank {rank}), {verdict}"))
 
     def draw(self, x, r):
         self._show_candidates(r)
@@ -369,18 +394,30 @@ class SizingView(SectionView):
         self._show_phases(r["report"])
         self._name_file(r)
 
-    def _label(self, sel, i, rank):
+    def _label(self, sel, i, rank, verdicts=None):
+        """The drop-down's text of candidate ``i`` at ``rank``; ``verdicts``: the
+        :meth:`_verdicts` of the candidates shown, worked out once for all of them."""
         screw = sel.screws[int(sel.screw_index[i])]
-        gov = sel.governing_margin[i]
-        name = sel.governing_names[i]
-        if sel.passed[i]:
-            verdict = f"pass, governing {name} {percent_text(gov)}"
-        elif sel.below_minimum[i]:
-            verdict = f"{BELOW_MINIMUM}: {name} {percent_text(gov)}"
+        status, name, why = (verdicts or self._verdicts(sel, [i]))[i]
+        gov = percent_text(sel.governing_margin[i])
+        if status == "pass":
+            verdict = f"pass, governing {name} {gov}"
+        elif status == BELOW_MINIMUM:
+            verdict = f"{BELOW_MINIMUM}: {name} {gov}"
         else:
-            verdict = f"FAIL: {sel.rejected_by()[i]} {percent_text(gov)}"
+            verdict = f"FAIL: {why} {gov}"
         supp = _pairs_text([(str(sel.buckling_supports[i]), str(sel.speed_supports[i]))])
         return f"{rank}. {screw.designation} · {supp} · {verdict}"
+
+    @staticmethod
+    def _verdicts(sel, shown):
+        """``{candidate: (status, governing check's name, rejected by)}`` for the candidates
+        ``shown``, each per-candidate array of the selection taken once for all of them."""
+        idx = np.asarray(shown, dtype=np.intp)
+        passed, below = sel.passed[idx], sel.below_minimum[idx]
+        names, why = sel.governing_names[idx], sel.rejected_by(idx)
+        return {int(i): ("pass" if p else BELOW_MINIMUM if b else "fail", n, w)
+                for i, p, b, n, w in zip(idx, passed, below, names, why)}
 
     def _show_candidates(self, r):
         sel, order, chosen = r["selection"], r["order"], r["chosen"]
@@ -388,29 +425,32 @@ class SizingView(SectionView):
         shown = [int(i) for i in order[:self.TOP]]
         if chosen not in shown:
             shown.append(chosen)
+        verdicts = self._verdicts(sel, shown)
         self._picking = True
         try:
             with self.candidate.input.hold_sync():     # options and choice in one message
-                self.candidate.input.options = [(self._label(sel, i, ranks[i]), i)
+                self.candidate.input.options = [(self._label(sel, i, ranks[i], verdicts), i)
                                                 for i in shown]
                 self.candidate.value = chosen
         finally:
             self._picking = False
-        frame = self.candidates_frame(r)
+        # the rows shown only: the ranking's first rows, down to the chosen one's
+        frame = self.candidates_frame(r, top=max(ranks[i] for i in shown))
         top = frame.loc[[ranks[i] for i in shown]]
         counts = sel.rejections(unique=True)
         why = ", ".join(f"{k} {v}" for k, v in counts.items())
         cap = (f"{sel.summary()}. The top {len(shown)} (passing first, smallest screw first)"
                + (f"; screws rejected by: {why}" if why else ""))
-        self.candidates_table.value = WIDE_CSS + render_frame(
+        self.candidates_table.value = _bare(render_frame(
             top, caption=cap, status=("passed",), percent=("margin",), chosen=ranks[chosen],
-            number=sig4)
+            number=sig4))
 
-    def candidates_frame(self, r=None):
+    def candidates_frame(self, r=None, top=None):
         """The ranked candidates (:meth:`SelectionResult.to_frame`) in the view's units,
-        without the spans (they are the installation's, the same for every candidate)."""
+        without the spans (they are the installation's, the same for every candidate);
+        ``top``: the first ``top`` only."""
         r = r or self.result
-        frame = r["selection"].to_frame(self.units.name)
+        frame = r["selection"].to_frame(self.units.name, top=top)
         drop = [c for c in frame.columns if c.startswith(("buckling length", "speed span"))]
         return frame.drop(columns=drop)
 
@@ -475,11 +515,11 @@ class SizingView(SectionView):
     def _render_compare(self, r):
         cmp = self.comparison(r)
         if cmp is None:
-            self.compare_table.value = TABLE_CSS + (
+            self.compare_table.value = (
                 "<div class='ls-note'>Pick two or three candidates above to see every check "
                 "of each side by side.</div>")
             return
-        self.compare_table.value = render_comparison(cmp, self._compare_subtitles(r))
+        self.compare_table.value = _bare(render_comparison(cmp, self._compare_subtitles(r)))
 
     def _compare_changed(self, change):
         if self._picking or self.result is None:
@@ -491,24 +531,25 @@ class SizingView(SectionView):
             self._render_compare(self.result)
 
     def _show_phases(self, rep):
-        self.phase_table.value = render_frame(
+        self.phase_table.value = _bare(render_frame(
             self.phase_frame(rep),
-            caption="Duty cycle of the chosen screw: the eight phases of a round trip")
+            caption="Duty cycle of the chosen screw: the eight phases of a round trip"))
 
     def phase_frame(self, rep=None):
         """The duty cycle of the chosen screw (``rep``: its report) in the view's units."""
+        import pandas as pd
         rep = rep or self.result["report"]
         u = self.units
         frame = rep.phase_table.to_frame()
-        out = frame[[]].copy()
+        columns = {}
         for col, (label, kind) in _PHASE_KINDS.items():
             if col in frame:
                 si = frame[col].to_numpy() * _PHASE_SIZES.get(col, 1.0)
-                out[f"{label} [{u.label(kind)}]"] = u.to_display(si, kind)
+                columns[f"{label} [{u.label(kind)}]"] = u.to_display(si, kind)
         if rep.drive is not None:
-            out[f"motor torque [{u.label('torque')}]"] = u.to_display(rep.drive.torque,
-                                                                       "torque")
-        return out
+            columns[f"motor torque [{u.label('torque')}]"] = u.to_display(rep.drive.torque,
+                                                                           "torque")
+        return pd.DataFrame(columns, index=frame.index)
 
     def _candidate_changed(self, change):
         if self._picking or self.result is None or change["new"] in (None, -1):
@@ -658,6 +699,7 @@ class SizingView(SectionView):
         mount = widgets.VBox([c[n].widget for n in ("buckling_length", "speed_span",
                                                      "supports", "kinds", "min_margin")])
         return widgets.VBox([
+            self.css,
             head("1 · The case and its requirements"),
             widgets.HBox([self.case_choice.widget, self.upload],
                          layout=widgets.Layout(flex_flow="row wrap", align_items="center",
