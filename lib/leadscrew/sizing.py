@@ -7,6 +7,7 @@ the value, the limit, the margin and pass or fail, and which names the governing
 check. Every number comes from the engine's functions; all values are SI.
 """
 
+import functools
 import math
 from dataclasses import dataclass, field
 from typing import NamedTuple
@@ -207,7 +208,7 @@ class Check:
     kind: str
     source: str = ""
 
-    @property
+    @functools.cached_property          # (a frozen check: worked out once, when first read)
     def margin(self):
         """The unused fraction of the limit (:func:`leadscrew.margins.margin`)."""
         return margin(self.value, self.limit, self.sense)
