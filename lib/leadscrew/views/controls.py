@@ -7,6 +7,7 @@ import math
 
 import ipywidgets as widgets
 
+from .. import schema
 from ..errors import InputError
 from ..units import INCH, unit_system
 from .tables import UNIT_NAMES, fmt, round_display
@@ -288,6 +289,27 @@ class ChoiceControl:
     @value.setter
     def value(self, v):
         self.input.value = v
+
+
+def field_control(group, field, label, value, lo, hi, steps, units=INCH, zero_is_none=False):
+    """A :class:`NumberControl` of the input ``group.field`` of the one input schema
+    (:mod:`leadscrew.schema`): its name and unit kind are the field's, and its range must lie
+    inside what the field allows (a slider that could offer a value the engine refuses is a
+    mistake in the view, raised at once). ``steps`` is ``(inch step, metric step)`` in display
+    units. With ``zero_is_none`` the control's 0 stands for an optional field left out (a
+    required life of 0: no life check).
+
+    >>> field_control("axis", "mass", "moving mass", 10.0, 0.0, 100.0, (1, 1))
+    Traceback (most recent call last):
+    ...
+    leadscrew.errors.InputError: mass: got 0.0 kg, must be a finite number >= 0.001 and <= 1e+06
+    """
+    f = schema.field_of(group, field)
+    for bound in (lo, hi):
+        if not (zero_is_none and f.optional and bound == 0):
+            f.check(bound)
+    return NumberControl(field, label, f.kind, value, lo, hi,
+                         {"inch": steps[0], "metric": steps[1]}, units)
 
 
 def length_control(name, label, value, lo, hi, steps=(0.1, 1.0), units=INCH):

@@ -16,7 +16,7 @@ from ..errors import InputError
 from ..selection import BELOW_MINIMUM, screen
 from ..units import rpm
 from .base import SectionView
-from .controls import ChoiceControl, NumberControl, length_control
+from .controls import ChoiceControl, NumberControl, field_control
 from .downloads import safe_filename, slug
 from .schematic import SUPPORT_LABELS
 from .tables import (TABLE_CSS, WIDE_CSS, Row, message_html, percent_text, render_comparison,
@@ -148,25 +148,25 @@ class SizingView(SectionView):
 
     def _build_controls(self):
         u = self.units
-        self.add(NumberControl("mass", "moving mass", "mass", 10.0, 0.1, 2000.0,
-                               {"inch": 0.5, "metric": 0.5}, u))
-        self.add(length_control("stroke", "stroke", 0.5, 0.01, 4.0, (0.5, 10), u))
-        self.add(NumberControl("speed", "feed speed", "linear_speed", 0.5, 0.001, 3.0,
-                               {"inch": 0.5, "metric": 10}, u))
+        # the case's inputs: kind, name and allowed range from the input schema
+        self.add(field_control("axis", "mass", "moving mass", 10.0, 0.1, 2000.0, (0.5, 0.5), u))
+        self.add(field_control("profile", "stroke", "stroke", 0.5, 0.01, 4.0, (0.5, 10), u))
+        self.add(field_control("profile", "speed", "feed speed", 0.5, 0.001, 3.0, (0.5, 10), u))
         self.add(ChoiceControl("ramp_by", "ramp given by",
                                [("acceleration", "acceleration"), ("ramp time", "ramp_time")],
                                "acceleration"))
-        self.add(NumberControl("acceleration", "acceleration", "acceleration", 1.0, 0.01, 50.0,
-                               {"inch": 1, "metric": 0.1}, u))
-        self.add(NumberControl("ramp_time", "ramp time", "time", 0.1, 0.01, 5.0,
-                               {"inch": 0.01, "metric": 0.01}, u))
-        self.add(NumberControl("dwell", "dwell at each end", "time", 0.5, 0.0, 60.0,
-                               {"inch": 0.1, "metric": 0.1}, u))
-        self.add(NumberControl("life_hours", "required life (0: no life check)", "hours",
-                               20_000.0, 0.0, 200_000.0, {"inch": 1000, "metric": 1000}, u))
-        self.add(length_control("buckling_length", "nut-to-bearing length", 0.6, 0.02, 5.0,
-                         (0.5, 10), u))
-        self.add(length_control("speed_span", "span between bearings", 0.6, 0.02, 5.0, (0.5, 10), u))
+        self.add(field_control("profile", "acceleration", "acceleration", 1.0, 0.01, 50.0,
+                               (1, 0.1), u))
+        self.add(field_control("profile", "ramp_time", "ramp time", 0.1, 0.01, 5.0,
+                               (0.01, 0.01), u))
+        self.add(field_control("profile", "dwell", "dwell at each end", 0.5, 0.0, 60.0,
+                               (0.1, 0.1), u))
+        self.add(field_control("requirements", "life_hours", "required life (0: none)",
+                               20_000.0, 0.0, 200_000.0, (1000, 1000), u, zero_is_none=True))
+        self.add(field_control("installation", "buckling_length", "nut-to-bearing length", 0.6,
+                               0.02, 5.0, (0.5, 10), u))
+        self.add(field_control("installation", "speed_span", "span between bearings", 0.6,
+                               0.02, 5.0, (0.5, 10), u))
         self.add(ChoiceControl("supports", "end supports screened",
                                [("as in the case file", "case")]
                                + [(SUPPORT_LABELS[c], c) for c in supports.SUPPORT_CASES],
