@@ -52,10 +52,25 @@ def test_unit_toggle_changes_labels_not_results(cls):
 
 def shown_text(label_html, system):
     """The text of a control's label the page shows in unit ``system``: the span of that
-    system (the page's CSS hides the other's), or the label where it has no spans."""
+    system (the page's CSS hides the other's), or the label where it has no spans; inner tags
+    dropped, entities read, as the browser's innerText gives it."""
+    import html
     import re
-    spans = dict(re.findall(r"<span class='ls-u-(\w+)'>([^<]*)</span>", label_html))
-    return spans[system] if spans else label_html
+    parts = re.split(r"<span class='ls-u-(\w+)'>", label_html)
+    spans = {name: body[:-len("</span>")] for name, body in zip(parts[1::2], parts[2::2])}
+    return html.unescape(re.sub(r"<[^>]+>", "", spans[system] if spans else label_html))
+
+
+def test_a_long_label_wraps_between_words_never_before_or_inside_its_unit():
+    """03 at 1366 px: 'axial force while positioning [N]' put '[N]' on a line of its own and
+    'axial stiffness of the axis [N/µm]' broke after the '/'; the last word and the unit now
+    stay together in a span that does not wrap."""
+    v = views.AccuracyView(units="metric")
+    for name, tail in (("axial_force", "positioning [N]"), ("stiffness", "axis [N/µm]")):
+        label = v.controls[name].name_label.value
+        assert f"<span style='white-space:nowrap'>{tail}</span>" in label, label
+    assert shown_text(v.controls["stiffness"].name_label.value, "inch") == \
+        "axial stiffness of the axis [lbf/in]"
 
 
 def test_labels_hold_each_systems_unit_and_a_toggle_sends_no_label():
@@ -620,6 +635,22 @@ def test_plots_read_on_a_projector(cls):
     assert markers and all(not m.get_clip_on() for m in markers)
     controls = 200 + 180 + 95 + 60 + 16 + 12           # label, slider, box, unit, margin, gaps
     assert controls + v.figure.get_figwidth() * v.figure.dpi <= 1366 - 2 * 20
+
+
+@pytest.mark.parametrize("units", ["inch", "metric"])
+@pytest.mark.parametrize("cls", list(views.VIEWS.values()) + [views.PreloadView],
+                         ids=lambda c: c.__name__)
+def test_no_plot_text_is_cut_off_at_the_figures_edge(cls, units):
+    """Everything each axes draws (ticks, labels, title, legend) lies inside the figure: 02's
+    legend entry 'capacity: permissible speed' ran 3 px past the right edge ('speec') and 04's
+    'load − command' label past the left one."""
+    fig = cls(units=units).figure
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    for ax in fig.axes:
+        box = ax.get_tightbbox(renderer)
+        assert box.x0 >= 0 and box.y0 >= 0, (box, ax.get_ylabel())
+        assert box.x1 <= fig.bbox.width and box.y1 <= fig.bbox.height, box
 
 
 # --- 04: preload and stiffness ------------------------------------------------------------------

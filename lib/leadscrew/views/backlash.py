@@ -86,7 +86,7 @@ class BacklashView(SectionView):
 
     def _build_plot(self):
         fig = self.figure
-        fig.subplots_adjust(left=0.11, right=0.69, top=0.92, bottom=0.12, hspace=0.35)
+        fig.subplots_adjust(left=0.12, right=0.69, top=0.92, bottom=0.12, hspace=0.35)
         self.ax, self.ax_err = fig.subplots(2, 1, sharex=True,
                                             gridspec_kw={"height_ratios": [1.6, 1]})
         ax, ae = self.ax, self.ax_err

@@ -12,6 +12,17 @@ from ..units import INCH, unit_system
 from .tables import UNIT_NAMES, fmt, round_display
 
 
+def label_html(label, unit):
+    """A control's name with its unit in brackets, as HTML. The last word and ``[unit]`` stay on
+    one line: a long name wraps between its words in the narrow label column, never before the
+    unit or inside it (after the '/' of 'N/µm')."""
+    if not unit:
+        return html.escape(label)
+    head, _, last = label.rpartition(" ")
+    return (html.escape(head + " ") if head else "") + \
+        f"<span style='white-space:nowrap'>{html.escape(f'{last} [{unit}]')}</span>"
+
+
 class NumberControl:
     """A slider with a typed readout and a unit label; ``value`` is in SI units.
 
@@ -119,24 +130,22 @@ class NumberControl:
                 del self._kept[units]
         if text:
             self._show_text()
-        self.unit_label.value = self._labels(lambda unit: unit)
-        self.name_label.value = self._labels(
-            lambda unit: f"{self.label}" + (f" [{unit}]" if unit else ""))
+        self.unit_label.value = self._labels(html.escape)
+        self.name_label.value = self._labels(lambda unit: label_html(self.label, unit))
         sliders = {self._slider_units: slider, **{u: k[0] for u, k in self._kept.items()}}
         children = [self.name_label] + [sliders[u] for u in sorted(sliders)] + \
             list(self._texts.values()) + [self.unit_label]
         if list(self.widget.children) != children:
             self.widget.children = children
 
-    def _labels(self, text):
-        """HTML of ``text(unit)`` for every unit system of the toggle, each in a span the page's
-        CSS shows only while its system is on (:data:`~leadscrew.views.tables.TABLE_CSS`): a
-        unit toggle sends no label. One plain text where the unit is the same in each."""
-        shown = {name: text(unit_system(name).label(self.kind)) for name in UNIT_NAMES}
+    def _labels(self, markup):
+        """The HTML ``markup(unit)`` for every unit system of the toggle, each in a span the
+        page's CSS shows only while its system is on (:data:`~leadscrew.views.tables.TABLE_CSS`):
+        a unit toggle sends no label. One HTML text where the unit is the same in each."""
+        shown = {name: markup(unit_system(name).label(self.kind)) for name in UNIT_NAMES}
         if self.units.name not in shown or len(set(shown.values())) == 1:
-            return html.escape(text(self.units.label(self.kind)))
-        return "".join(f"<span class='ls-u-{name}'>{html.escape(s)}</span>"
-                       for name, s in shown.items())
+            return markup(self.units.label(self.kind))
+        return "".join(f"<span class='ls-u-{name}'>{s}</span>" for name, s in shown.items())
 
     @property
     def text(self):

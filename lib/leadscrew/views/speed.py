@@ -72,8 +72,8 @@ class SpeedView(SchematicMixin, SectionView):
             Row("lead l", x["lead"], "length", role="input"),
             Row(f"end-fixity factor Fc ({x['convention']})", r["factor"], "ratio"),
             Row("critical speed Nc", r["critical"], "speed", note="4.76e6·d·Fc/L²"),
-            Row(f"allowable speed {speed.SPEED_MARGIN:.0%} of Nc", r["allowable"], "speed",
-                note="the 80 % rule"),
+            Row(f"allowable speed {speed.SPEED_MARGIN * 100:.0f} % of Nc", r["allowable"],
+                "speed", note="the 80 % rule"),
         ]
         if r["dn"] is not None:
             rows.append(Row("DN speed limit of the ball nut", r["dn"], "speed",
@@ -112,10 +112,10 @@ class SpeedView(SchematicMixin, SectionView):
         ax.grid(True, which="both", alpha=0.3)
         self.lines["critical"], = ax.plot([], [], color="0.5", ls=":", label="critical speed Nc")
         self.lines["allowable"], = ax.plot([], [], color="#1f77b4", ls="--",
-                                           label=f"{speed.SPEED_MARGIN:.0%} of Nc")
+                                           label=f"{speed.SPEED_MARGIN * 100:.0f} % of Nc")
         self.lines["dn"] = ax.axhline(1.0, color="#d62728", ls="-.", lw=1.2, label="DN limit")
         self.lines["permissible"], = ax.plot([], [], color="#2ca02c", lw=3, alpha=0.7,
-                                             label="capacity: permissible speed")
+                                             label="capacity:\npermissible speed")
         self.lines["need"] = ax.axhline(1.0, color="k", ls="--", lw=1,
                                         label="demand: speed needed")
         # demand against capacity at your L, as in 01: lines['point'] (the circle) is the
