@@ -653,6 +653,40 @@ def test_no_plot_text_is_cut_off_at_the_figures_edge(cls, units):
         assert box.x1 <= fig.bbox.width and box.y1 <= fig.bbox.height, box
 
 
+def tick_labels(axis):
+    """The tick labels an axis draws (major and minor), as text."""
+    axis.figure.canvas.draw()
+    lo, hi = sorted(axis.get_view_interval())
+    ticks = axis.get_major_ticks() + axis.get_minor_ticks()
+    return [t.label1.get_text() for t in ticks
+            if t.label1.get_visible() and t.label1.get_text()
+            and lo * (1 - 1e-9) <= t.get_loc() <= hi * (1 + 1e-9)]
+
+
+def test_plot_ticks_are_plain_grouped_numbers():
+    """06's speed axis read '2500' (no thousands grouping) and 05's lead axis '10⁻¹' and
+    '10⁰' for leads of 0.02 to 1 in; a log axis that spans many decades (01's Pcr/S) keeps
+    powers of ten on every decade."""
+    letter = views.ReadersLetterView(units="inch")
+    assert "2,500" in tick_labels(letter.ax.yaxis)
+    assert "−0.50" in tick_labels(letter.ax.xaxis)               # a true minus sign
+    res = views.ResolutionView(units="inch")
+    lead = tick_labels(res.axes[-1].xaxis)
+    assert {"0.02", "0.05", "0.1", "0.2", "0.5", "1"} <= set(lead), lead
+    assert not any("10^" in t for t in lead)
+    assert "0.0001" in tick_labels(res.axes[0].yaxis)
+    assert "1,000" in tick_labels(views.ResolutionView(units="metric").axes[1].yaxis)
+    thrust_y = tick_labels(views.ThrustView(units="inch").ax.yaxis)
+    assert thrust_y and all(t.startswith("$10^{") for t in thrust_y), thrust_y
+    assert "1,000" in tick_labels(views.ThrustView(units="metric").ax.xaxis)
+
+
+def test_formula_notes_are_whole_formulas():
+    """01's Euler row read 'π³E·d⁴/64 with the steel modulus': no Fc, no L², not a load."""
+    note = views.ThrustView().row("Euler buckling load").note
+    assert note.startswith("Fc·π³E·d⁴/(64·L²)"), note
+
+
 # --- 04: preload and stiffness ------------------------------------------------------------------
 
 def test_preload_view_gives_the_hand_derivation():

@@ -13,7 +13,7 @@ from ..errors import InputError
 from ..units import UNIT_SYSTEMS, unit_system
 from .controls import NumberControl
 from .downloads import ExportControl, case_from_spec, slug
-from .plots import Blitter, new_figure, snapshot_png
+from .plots import Blitter, new_figure, plain_ticks, snapshot_png
 from .tables import (fmt, inline_table_css, message_html, render_table, round_display,
                      text_table)
 
@@ -65,6 +65,8 @@ class SectionView:
 
     title = ""
     figsize = (8.2, 3.8)
+    #: label a log x axis at 2 and 5 times each decade too (a lead axis of under two decades)
+    minor_x_labels = False
 
     def __init__(self, units="inch"):
         self.units = unit_system(units)
@@ -94,6 +96,8 @@ class SectionView:
             # show the PNG at its own pixel size (no blurry up-scaling in the browser)
             self.image.layout.width = f"{int(self.figure.get_figwidth() * self.figure.dpi)}px"
             self._build_plot()
+            for ax in self.figure.axes:      # 2,500 rpm and a 0.2-in lead, not 2500 and 2×10⁻¹
+                plain_ticks(ax, minor_x=self.minor_x_labels)
             self.blitter = Blitter(self.figure, [a for a in self.lines.values()])
         else:
             self.image.layout.display = "none"

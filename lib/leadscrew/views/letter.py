@@ -81,7 +81,8 @@ class ReadersLetterView(SectionView):
         ax = self.ax = fig.add_subplot()
         ax.grid(True, alpha=0.3)
         ax.axvline(0, color="0.6", lw=0.8)
-        self.lines["curve"], = ax.plot([], [], color="#1f77b4", lw=2)
+        self.lines["curve"], = ax.plot([], [], color="#1f77b4", lw=2,
+                                       label="critical speed under P")
         self.lines["point"] = point_marker(ax, "operating point")
         ax.set_xlim(-1, 1)
         ax.text(0.03, 0.05, "tension raises it", fontsize=10, transform=ax.transAxes)

@@ -8,6 +8,7 @@ import math
 
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.ticker import Formatter, NullFormatter
 from PIL import Image as PILImage
 
 
@@ -22,6 +23,73 @@ def side_legend(ax, *handles_and_labels):
     """A small legend outside the axes, on the right (room is left for it by each view)."""
     return ax.legend(*handles_and_labels, fontsize=10, loc="upper left",
                      bbox_to_anchor=(1.01, 1.0), frameon=False)
+
+
+def tick_text(x, step):
+    """A tick value as a reader writes it: thousands grouped, as many decimals as the value
+    and the ticks' spacing ``step`` need (0.25, 1,500, 0.0005), a true minus sign."""
+    decimals = next((d for d in range(9) if all(
+        math.isclose(v * 10**d, round(v * 10**d), abs_tol=1e-6 * step * 10**d)
+        for v in (x, step))), 8)
+    text = f"{abs(x):,.{decimals}f}"
+    return "\u2212" + text if x < 0 and float(text.replace(",", "")) != 0 else text
+
+
+class PlainFormatter(Formatter):
+    """Linear-axis ticks as :func:`tick_text` writes them (2,500 rpm, not 2500)."""
+
+    _ticks = ()
+
+    def set_locs(self, locs):
+        self._ticks = tuple(locs)       # all the ticks, to know their spacing
+
+    def __call__(self, x, pos=None):
+        locs = sorted(self._ticks)
+        steps = [b - a for a, b in zip(locs, locs[1:]) if b > a]
+        return tick_text(x, min(steps) if steps else abs(x) or 1.0)
+
+
+class PlainLogFormatter(Formatter):
+    """Log-axis ticks as plain numbers (0.001, 100, 10,000; a lead of 0.2 in, not 2×10⁻¹)
+    when the whole axis lies between 10⁻⁵ and 10⁶; an axis that reaches beyond, where plain
+    numbers run too long, keeps powers of ten on every decade (one style per axis). With
+    ``minor`` it labels only the ticks at 2 and 5 times a decade, plain axes only."""
+
+    PLAIN = (1e-5, 1e6)
+
+    def __init__(self, minor=False):
+        self.minor = minor
+
+    def plain(self):
+        lo, hi = sorted(self.axis.get_view_interval()) if self.axis is not None else (1, 1)
+        return lo >= self.PLAIN[0] * (1 - 1e-9) and hi < self.PLAIN[1] * (1 - 1e-9)
+
+    def __call__(self, x, pos=None):
+        if x <= 0:
+            return ""
+        e = math.floor(math.log10(x) + 1e-9)
+        decade = math.isclose(x, 10.0**e, rel_tol=1e-6)
+        if self.minor:
+            if not self.plain() or not any(math.isclose(x, m * 10.0**e, rel_tol=1e-6)
+                                           for m in (2, 5)):
+                return ""
+        elif not self.plain():
+            return f"$10^{{{e}}}$" if decade else ""
+        return tick_text(x, 10.0**e)
+
+
+def plain_ticks(ax, minor_x=False):
+    """Every axis of ``ax`` with plain tick numbers (:class:`PlainFormatter`,
+    :class:`PlainLogFormatter`); ``minor_x`` also labels a log x axis at 2 and 5 (an axis of
+    under two decades: 0.02, 0.05, 0.1, 0.2 ...)."""
+    for axis in (ax.xaxis, ax.yaxis):
+        if axis.get_scale() == "log":
+            axis.set_major_formatter(PlainLogFormatter())
+            axis.set_minor_formatter(NullFormatter())
+        else:
+            axis.set_major_formatter(PlainFormatter())
+    if minor_x and ax.xaxis.get_scale() == "log":
+        ax.xaxis.set_minor_formatter(PlainLogFormatter(minor=True))
 
 
 def render_png(figure):

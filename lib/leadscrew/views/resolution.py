@@ -19,6 +19,7 @@ class ResolutionView(SectionView):
 
     title = "Resolution"
     figsize = (8.2, 5.2)
+    minor_x_labels = True
 
     def _build_controls(self):
         u = self.units
@@ -91,7 +92,7 @@ class ResolutionView(SectionView):
 
     def _build_plot(self):
         fig = self.figure
-        fig.subplots_adjust(left=0.11, right=0.75, top=0.93, bottom=0.1, hspace=0.25)
+        fig.subplots_adjust(left=0.14, right=0.75, top=0.93, bottom=0.1, hspace=0.25)
         self.axes = fig.subplots(3, 1, sharex=True)
         names = ("resolution", "speed", "force")
         colours = ("#1f77b4", "#ff7f0e", "#2ca02c")

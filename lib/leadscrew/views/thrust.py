@@ -113,7 +113,7 @@ class ThrustView(SchematicMixin, SectionView):
                             "nut (Shigley eq. 8-10)"))
         rows += [
             Row("Euler buckling load, exact factors", r["euler"], "force",
-                note="π³E·d⁴/64 with the steel modulus"),
+                note="Fc·π³E·d⁴/(64·L²), steel E"),
             Row("drive torque at continuous thrust", r["torque_cont"], "torque",
                 note="F·l/(2π·η)"),
             Row("  … by the article's printed formula", r["torque_text"], "torque",
