@@ -687,6 +687,16 @@ def test_formula_notes_are_whole_formulas():
     assert note.startswith("Fc·π³E·d⁴/(64·L²)"), note
 
 
+def test_backlash_plot_runs_along_the_distance_travelled():
+    """04's plot ran against 'sample along the move' (0 to 298, a number of the program's
+    own); it runs against the distance the nut has travelled: 10 in out, 5 in back."""
+    v = views.BacklashView(units="inch")
+    x, _ = v.lines["commanded"].get_data()
+    assert x[0] == 0 and x[-1] == pytest.approx(15.0)
+    assert v.ax_err.get_xlabel() == "distance the nut has travelled [in]"
+    assert v.lines["point"].get_data()[0][0] == pytest.approx(15.0)
+
+
 # --- 04: preload and stiffness ------------------------------------------------------------------
 
 def test_preload_view_gives_the_hand_derivation():

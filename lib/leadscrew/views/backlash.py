@@ -105,7 +105,9 @@ class BacklashView(SectionView):
 
     def draw(self, x, r):
         u = self.units
-        step = np.arange(r["path"].size)
+        # along the move: the distance the nut has travelled, out and back
+        step = u.to_display(np.concatenate([[0.0], np.cumsum(np.abs(np.diff(r["path"])))]),
+                            "length")
         c = u.to_display(r["path"], "length")
         y = u.to_display(r["load"], "length")
         err = u.to_display(r["load"] - r["path"], "small_length")
@@ -115,7 +117,7 @@ class BacklashView(SectionView):
         tol = u.to_display(x["tolerance"], "small_length")
         self.lines["tolerance"].set_ydata([tol, tol])
         self.lines["point"].set_data([step[-1]], [err[-1]])
-        self.ax.set_xlim(0, step[-1])
+        self.ax.set_xlim(0, nice_ceil(step[-1]))
         top = nice_ceil(max(c.max(), y.max()) * 1.05)
         self.ax.set_ylim(-0.05 * top, top)
         bl = u.to_display(x["backlash"], "small_length")
@@ -123,7 +125,7 @@ class BacklashView(SectionView):
         self.ax_err.set_ylim(-0.1 * etop, etop)
         self.ax.set_ylabel(f"position [{u.label('length')}]")
         self.ax_err.set_ylabel(f"load − command\n[{u.label('small_length')}]")
-        self.ax_err.set_xlabel("sample along the move")
+        self.ax_err.set_xlabel(f"distance the nut has travelled [{u.label('length')}]")
 
 
 HELD_LABELS_INV = [(v, k) for k, v in HELD_LABELS]
@@ -187,7 +189,7 @@ class PreloadView(SectionView):
         ]
         if x["preload"] > 0:
             rows.append(Row("peak force vs load that unloads the preload", x["force"], "force",
-                            r["lost_load"], note="2^1.5·F_pr (HIWIN, double nut)"))
+                            r["lost_load"], note="2√2·F_pr (HIWIN, double nut)"))
         rows += [
             Row("free play left on reversal", r["play"], "small_length",
                 note="0 while the preload holds, else b"),
