@@ -25,12 +25,14 @@ The package, one module per part:
 
 * :mod:`.tables`: number formats, the results table (:class:`Row`) as HTML and text, a
   DataFrame as a table, candidates side by side;
-* :mod:`.plots`: the persistent figure rendered to PNG (:class:`Blitter`), markers, limits;
+* :mod:`.plots`: the persistent figure rendered to PNG (:class:`Blitter`), a lesson's axes,
+  its lines and markers, plain tick numbers, limits;
 * :mod:`.controls`: :class:`NumberControl` (slider, typed box, unit) and :class:`ChoiceControl`;
 * :mod:`.downloads`: safe file names, download links, :class:`ExportControl`;
 * :mod:`.base`: :class:`SectionView`, what every lesson's calculator shares;
 * :mod:`.schematic`: the end-support schematic of 01 and 02;
-* :mod:`.defaults`: what a lesson's export assumes for the inputs it has no controls for;
+* :mod:`.defaults`: what a lesson's export assumes for the inputs it has no controls for, and
+  the controls several lessons share (the article's starting screw, supports, factor sets);
 * one module per lesson: :mod:`.thrust` (01), :mod:`.speed` (02), :mod:`.accuracy` (03),
   :mod:`.backlash` (04), :mod:`.resolution` (05), :mod:`.letter` (06), :mod:`.sizing` (07).
 """

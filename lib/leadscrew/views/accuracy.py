@@ -10,7 +10,7 @@ from ..units import N, mm, um
 from .base import SectionView
 from .controls import ChoiceControl, NumberControl, length_control
 from .defaults import EXPORT_MASS, EXPORT_SCREW, export_screw, slow_move
-from .plots import nice_ceil, point_marker, side_legend
+from .plots import lesson_axes, limit_line, nice_ceil, point_marker, set_level, side_legend
 from .tables import Row
 
 
@@ -115,21 +115,17 @@ class AccuracyView(SectionView):
         return axis, slow_move(travel), screw, inst, None, req
 
     def _build_plot(self):
-        fig = self.figure
-        fig.subplots_adjust(left=0.105, right=0.69, top=0.9, bottom=0.14)
-        ax = self.ax = fig.add_subplot()
-        ax.grid(True, alpha=0.3)
+        ax = self.ax = lesson_axes(self.figure, "Positioning-error budget over the travel",
+                                   left=0.105)
         self.lines["lead"], = ax.plot([], [], color="#1f77b4", label="lead deviation")
         self.lines["thermal"], = ax.plot([], [], color="#d62728", label="thermal growth")
         self.lines["elastic"], = ax.plot([], [], color="#9467bd", label="elastic F/k")
         self.lines["accuracy"], = ax.plot([], [], color="k", lw=2.5,
                                           label="accuracy (worst case)")
         self.lines["rss"], = ax.plot([], [], color="k", lw=1, ls=":", label="accuracy (RSS)")
-        self.lines["limit"] = ax.axhline(1.0, color="#2ca02c", ls="--", lw=1.2,
-                                         label="required accuracy")
+        self.lines["limit"] = limit_line(ax, "required accuracy")
         self.lines["point"] = point_marker(ax, "end of travel")
         side_legend(ax)
-        ax.set_title("Positioning-error budget over the travel", fontsize=10)
 
     def draw(self, x, r):
         b, ax, u = r["budget"], self.ax, self.units
@@ -139,7 +135,7 @@ class AccuracyView(SectionView):
                           ("accuracy", b.accuracy), ("rss", b.accuracy_rss)):
             self.lines[key].set_data(pos, e(data))
         need = e(x["need_accuracy"])
-        self.lines["limit"].set_ydata([need, need])
+        set_level(self.lines["limit"], need)
         self.lines["point"].set_data([pos[-1]], [e(b.accuracy[-1])])
         ax.set_xlim(0, nice_ceil(pos[-1]))
         ax.set_ylim(0, nice_ceil(max(e(b.accuracy).max(), need) * 1.1))

@@ -9,7 +9,7 @@ from ..units import N, inch, mm, um
 from .base import SectionView
 from .controls import ChoiceControl, NumberControl, length_control
 from .defaults import EXPORT_MASS, EXPORT_SCREW, export_screw, slow_move
-from .plots import nice_ceil, point_marker, side_legend
+from .plots import lesson_axes, limit_line, nice_ceil, point_marker, set_level, side_legend
 from .tables import Row
 
 
@@ -95,8 +95,7 @@ class BacklashView(SectionView):
         self.lines["commanded"], = ax.plot([], [], color="#1f77b4", label="commanded (nut)")
         self.lines["load"], = ax.plot([], [], color="#d62728", ls="--", label="load")
         self.lines["error"], = ae.plot([], [], color="#d62728", lw=2)
-        self.lines["tolerance"] = ae.axhline(1.0, color="#2ca02c", ls="--", lw=1.2,
-                                             label="allowed error")
+        self.lines["tolerance"] = limit_line(ae, "allowed error")
         self.lines["point"] = point_marker(ae, "return target")
         side_legend(ax)
         side_legend(ae)
@@ -115,7 +114,7 @@ class BacklashView(SectionView):
         self.lines["load"].set_data(step, y)
         self.lines["error"].set_data(step, err)
         tol = u.to_display(x["tolerance"], "small_length")
-        self.lines["tolerance"].set_ydata([tol, tol])
+        set_level(self.lines["tolerance"], tol)
         self.lines["point"].set_data([step[-1]], [err[-1]])
         self.ax.set_xlim(0, nice_ceil(step[-1]))
         top = nice_ceil(max(c.max(), y.max()) * 1.05)
@@ -203,19 +202,15 @@ class PreloadView(SectionView):
         return rows
 
     def _build_plot(self):
-        fig = self.figure
-        fig.subplots_adjust(left=0.11, right=0.69, top=0.9, bottom=0.15)
-        ax = self.ax = fig.add_subplot()
-        ax.grid(True, alpha=0.3)
+        ax = self.ax = lesson_axes(self.figure, "Lost motion on reversal against the nut's "
+                                   "distance", left=0.11, bottom=0.15)
         self.lines["free"], = ax.plot([], [], color="#d62728", ls="--",
                                       label="no preload: b + 2F/k")
         self.lines["curve"], = ax.plot([], [], color="#1f77b4", lw=2.5,
                                        label="your preload")
-        self.lines["tolerance"] = ax.axhline(1.0, color="#2ca02c", ls="--", lw=1.2,
-                                             label="allowed lost motion")
+        self.lines["tolerance"] = limit_line(ax, "allowed lost motion")
         self.lines["point"] = point_marker(ax, "operating point:\nyour nut position")
         side_legend(ax)
-        ax.set_title("Lost motion on reversal against the nut's distance", fontsize=10)
 
     def draw(self, x, r):
         u, ax = self.units, self.ax
@@ -224,7 +219,7 @@ class PreloadView(SectionView):
         self.lines["curve"].set_data(pos, e(r["curve"]))
         self.lines["free"].set_data(pos, e(r["curve_free"]))
         tol = e(x["tolerance"])
-        self.lines["tolerance"].set_ydata([tol, tol])
+        set_level(self.lines["tolerance"], tol)
         self.lines["point"].set_data([u.to_display(x["nut_distance"], "length")],
                                      [e(r["reversal"])])
         ax.set_xlim(0, nice_ceil(pos[-1]))

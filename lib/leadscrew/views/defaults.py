@@ -1,5 +1,6 @@
 """What a lesson's export assumes for the inputs it has no controls for (a slow light move, a
-generic thread, a placeholder ball screw), and choices several lessons share."""
+generic thread, a placeholder ball screw), and the controls several lessons share: the
+article's starting screw (root diameter, lengths, lead), the end supports, the factor sets."""
 
 from dataclasses import replace
 
@@ -9,8 +10,8 @@ from .. import supports
 from ..cases import THREAD_FRICTION, catalogue_screw
 from ..motion import MoveProfile
 from ..sizing import Requirements, Screw
-from ..units import mm
-from .controls import ChoiceControl
+from ..units import inch, mm
+from .controls import ChoiceControl, length_control
 from .schematic import SUPPORT_LABELS
 
 
@@ -59,6 +60,31 @@ def export_screw(length, **overrides):
 
 def conventions_for(kind):
     return [(f"{c}", c) for c in supports.conventions(kind)]
+
+
+def convention_choice(kind):
+    """The drop-down of the end-fixity factor sets for ``kind`` ('buckling',
+    'critical_speed'), starting on the article's."""
+    return ChoiceControl("convention", "end-fixity factors", conventions_for(kind), "article")
+
+
+# --- the controls of the article's starting screw, the same wherever a lesson has them
+
+def root_diameter_control(units):
+    """The root diameter d: the article's 0.75 in, from 0.1 to 3 in (01, 02, 06)."""
+    return length_control("root_diameter", "root diameter d", 0.75 * inch, 0.1 * inch,
+                          3 * inch, (0.01, 0.5), units)
+
+
+def screw_length_control(name, label, units, value=48 * inch, lo=4 * inch):
+    """A length along the screw (its length, the span between bearings, the nut's distance):
+    48 in to start, up to 200 in, on steps of 0.5 in or 10 mm."""
+    return length_control(name, label, value, lo, 200 * inch, (0.5, 10), units)
+
+
+def lead_control(units, hi=1.0 * inch):
+    """The lead l: the article's 0.2 in, from 0.02 in up to ``hi``."""
+    return length_control("lead", "lead l", 0.2 * inch, 0.02 * inch, hi, (0.01, 0.5), units)
 
 
 def support_choice(value="fixed-supported"):

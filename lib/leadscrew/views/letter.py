@@ -2,16 +2,16 @@
 
 import numpy as np
 
-from .. import speed, supports, thrust
+from .. import speed, thrust
 from ..data import materials
 from ..motion import Axis
 from ..sizing import Installation, Requirements
 from ..units import inch, lbf
 from .base import SectionView
-from .controls import ChoiceControl, NumberControl, length_control
-from .defaults import EXPORT_MASS, slow_move, thread_screw
-from .plots import nice_ceil, point_marker, side_legend
-from .schematic import SUPPORT_LABELS
+from .controls import ChoiceControl, NumberControl
+from .defaults import (EXPORT_MASS, root_diameter_control, screw_length_control, slow_move,
+                       support_choice, thread_screw)
+from .plots import lesson_axes, nice_ceil, point_marker, side_legend
 from .tables import Row
 
 
@@ -25,13 +25,9 @@ class ReadersLetterView(SectionView):
         u = self.units
         mats = list(materials())
         self.add(ChoiceControl("material", "screw material", [(m, m) for m in mats], mats[0]))
-        self.add(length_control("root_diameter", "root diameter d", 0.75 * inch, 0.1 * inch, 3 * inch,
-                         (0.01, 0.5), u))
-        self.add(length_control("span", "length between bearings L", 48 * inch, 4 * inch, 200 * inch,
-                         (0.5, 10), u))
-        self.add(ChoiceControl("supports", "end supports",
-                               [(SUPPORT_LABELS[c], c) for c in supports.SUPPORT_CASES],
-                               "supported-supported"))
+        self.add(root_diameter_control(u))
+        self.add(screw_length_control("span", "length between bearings L", u))
+        self.add(support_choice("supported-supported"))
         self.add(NumberControl("axial_force", "axial force (+ compression, − tension)",
                                "force", 500 * lbf, -20_000 * lbf, 20_000 * lbf,
                                {"inch": 50, "metric": 200}, u))
@@ -76,10 +72,8 @@ class ReadersLetterView(SectionView):
         return axis, slow_move(0.9 * span), screw, inst, None, Requirements()
 
     def _build_plot(self):
-        fig = self.figure
-        fig.subplots_adjust(left=0.1, right=0.69, top=0.9, bottom=0.15)
-        ax = self.ax = fig.add_subplot()
-        ax.grid(True, alpha=0.3)
+        ax = self.ax = lesson_axes(self.figure, "Critical speed under an axial force",
+                                   bottom=0.15)
         ax.axvline(0, color="0.6", lw=0.8)
         self.lines["curve"], = ax.plot([], [], color="#1f77b4", lw=2,
                                        label="critical speed under P")
@@ -89,7 +83,6 @@ class ReadersLetterView(SectionView):
         ax.text(0.6, 0.05, "compression lowers it", fontsize=10, transform=ax.transAxes)
         ax.set_xlabel("axial force / buckling load  P/Pcr")
         side_legend(ax)
-        ax.set_title("Critical speed under an axial force", fontsize=10)
 
     def draw(self, x, r):
         u = self.units

@@ -1,6 +1,7 @@
 """The plots of the views: one persistent Agg figure per view (no pyplot), rendered to PNG fast
-(:class:`Blitter`: static parts cached), the operating-point marker, the side legend, axis
-limits that stay put."""
+(:class:`Blitter`: static parts cached); a lesson's axes, its limit and demand lines, the
+operating-point and capacity markers, the side legend; plain tick numbers; axis limits that
+stay put."""
 
 import base64
 import io
@@ -10,6 +11,47 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.ticker import Formatter, NullFormatter
 from PIL import Image as PILImage
+
+
+#: where a lesson's axes end (figure fraction): the rest, on the right, holds the side legend
+AXES_RIGHT = 0.69
+
+
+def lesson_axes(figure, title, left=0.1, bottom=0.14, top=0.9, log_y=False):
+    """The one axes of a lesson's plot: room on the right for :func:`side_legend`, a light
+    grid (with the minor lines of a log ``y`` axis) and the plot's ``title``."""
+    figure.subplots_adjust(left=left, right=AXES_RIGHT, top=top, bottom=bottom)
+    ax = figure.add_subplot()
+    if log_y:
+        ax.set_yscale("log")
+    ax.grid(True, which="both" if log_y else "major", alpha=0.3)
+    ax.set_title(title, fontsize=10)
+    return ax
+
+
+def limit_line(ax, label):
+    """The green dashed line of a limit the user sets (a tolerance, a required accuracy), at a
+    height :func:`set_level` gives it."""
+    return ax.axhline(1.0, color="#2ca02c", ls="--", lw=1.2, label=label)
+
+
+def demand_line(ax, label=None):
+    """The black dashed line of a demand or requirement (the peak thrust, the speed needed),
+    at a height :func:`set_level` gives it; without ``label`` it stays out of the legend."""
+    return ax.axhline(1.0, color="k", ls="--", lw=1, **({} if label is None else
+                                                         {"label": label}))
+
+
+def set_level(line, y):
+    """Move a horizontal line (:func:`limit_line`, :func:`demand_line`) to height ``y``."""
+    line.set_ydata([y, y])
+
+
+def capacity_marker(ax, label):
+    """The small black diamond of the capacity at the user's length, beside the operating
+    point's circle (01, 02); never cut off at the edge of the axes."""
+    marker, = ax.plot([], [], "D", ms=5, color="k", clip_on=False, label=label)
+    return marker
 
 
 def point_marker(ax, label="operating point", ms=9):

@@ -8,9 +8,9 @@ from ..motion import Axis
 from ..sizing import Installation, Requirements
 from ..units import deg, in_s, inch, lbf, lbf_in, rpm
 from .base import SectionView
-from .controls import ChoiceControl, NumberControl, length_control
-from .defaults import EXPORT_MASS, move_at, thread_screw
-from .plots import decade_limits, point_marker, side_legend
+from .controls import ChoiceControl, NumberControl
+from .defaults import EXPORT_MASS, lead_control, move_at, thread_screw
+from .plots import decade_limits, demand_line, point_marker, set_level, side_legend
 from .tables import Row
 
 
@@ -23,7 +23,7 @@ class ResolutionView(SectionView):
 
     def _build_controls(self):
         u = self.units
-        self.add(length_control("lead", "lead l", 0.2 * inch, 0.02 * inch, 1.0 * inch, (0.01, 0.5), u))
+        self.add(lead_control(u))
         self.add(NumberControl("motor_speed", "motor top speed", "speed", 1500 * rpm, 100 * rpm,
                                6000 * rpm, {"inch": 50, "metric": 50}, u))
         self.add(NumberControl("motor_torque", "motor torque", "torque", 5 * lbf_in,
@@ -101,7 +101,7 @@ class ResolutionView(SectionView):
             a.set_yscale("log")
             a.grid(True, which="both", alpha=0.3)
             self.lines[n], = a.plot([], [], color=col, lw=2)
-            self.lines[n + "_need"] = a.axhline(1.0, color="k", ls="--", lw=1)
+            self.lines[n + "_need"] = demand_line(a)
             self.lines[n + "_point"] = point_marker(a, None, ms=8)
         self.axes[0].set_title("What the lead trades: resolution, speed and thrust", fontsize=10)
         side_legend(self.axes[0], [self.lines["resolution"], self.lines["resolution_need"],
@@ -119,7 +119,7 @@ class ResolutionView(SectionView):
             y = u.to_display(data, kind)
             self.lines[n].set_data(L, y)
             nd = u.to_display(need, kind)
-            self.lines[n + "_need"].set_ydata([nd, nd])
+            set_level(self.lines[n + "_need"], nd)
             self.lines[n + "_point"].set_data([Lp], [u.to_display(pdata[0], kind)])
         ax_r, ax_v, ax_f = self.axes
         for a, n, kind, need in ((ax_r, "resolution", "small_length", x["need_resolution"]),

@@ -6,9 +6,11 @@ from ..sizing import Installation, Requirements
 from ..units import in_s, inch
 from .base import SectionView
 from .controls import ChoiceControl, NumberControl, length_control
-from .defaults import (EXPORT_MASS, conventions_for, length_grid, move_at, placeholder_ball,
+from .defaults import (EXPORT_MASS, convention_choice, lead_control, length_grid, move_at,
+                       placeholder_ball, root_diameter_control, screw_length_control,
                        support_choice, thread_screw)
-from .plots import decade_limits, nice_ceil, point_marker, side_legend
+from .plots import (capacity_marker, decade_limits, demand_line, lesson_axes, nice_ceil,
+                    point_marker, set_level, side_legend)
 from .schematic import SchematicMixin
 from .tables import Row
 
@@ -22,16 +24,13 @@ class SpeedView(SchematicMixin, SectionView):
 
     def _build_controls(self):
         u = self.units
-        self.add(length_control("root_diameter", "root diameter d", 0.75 * inch, 0.1 * inch, 3 * inch,
-                         (0.01, 0.5), u))
-        self.add(length_control("span", "length between bearings L", 48 * inch, 4 * inch, 200 * inch,
-                         (0.5, 10), u))
+        self.add(root_diameter_control(u))
+        self.add(screw_length_control("span", "length between bearings L", u))
         self.add(support_choice())
-        self.add(ChoiceControl("convention", "end-fixity factors",
-                               conventions_for("critical_speed"), "article"))
+        self.add(convention_choice("critical_speed"))
         self.add(NumberControl("velocity", "linear speed v", "linear_speed", 4 * in_s,
                                0.1 * in_s, 80 * in_s, {"inch": 0.1, "metric": 5}, u))
-        self.add(length_control("lead", "lead l", 0.2 * inch, 0.02 * inch, 2.0 * inch, (0.01, 0.5), u))
+        self.add(lead_control(u, hi=2.0 * inch))
         self.add(ChoiceControl("nut", "nut (DN limit, mm·rpm)",
                                [("Acme / trapezoidal: no DN limit", "none")]
                                + [(f"ball nut, {k}: {v:,}", k) for k, v in
@@ -105,27 +104,21 @@ class SpeedView(SchematicMixin, SectionView):
                 Requirements())
 
     def _build_plot(self):
-        fig = self.figure
-        fig.subplots_adjust(left=0.1, right=0.69, top=0.9, bottom=0.14)
-        ax = self.ax = fig.add_subplot()
-        ax.set_yscale("log")
-        ax.grid(True, which="both", alpha=0.3)
+        ax = self.ax = lesson_axes(
+            self.figure, "Permissible screw speed against length between bearings", log_y=True)
         self.lines["critical"], = ax.plot([], [], color="0.5", ls=":", label="critical speed Nc")
         self.lines["allowable"], = ax.plot([], [], color="#1f77b4", ls="--",
                                            label=f"{speed.SPEED_MARGIN * 100:.0f} % of Nc")
         self.lines["dn"] = ax.axhline(1.0, color="#d62728", ls="-.", lw=1.2, label="DN limit")
         self.lines["permissible"], = ax.plot([], [], color="#2ca02c", lw=3, alpha=0.7,
                                              label="capacity:\npermissible speed")
-        self.lines["need"] = ax.axhline(1.0, color="k", ls="--", lw=1,
-                                        label="demand: speed needed")
+        self.lines["need"] = demand_line(ax, "demand: speed needed")
         # demand against capacity at your L, as in 01: lines['point'] (the circle) is the
         # demand, lines['capacity'] (the diamond) the capacity at your L; the circle must stay
         # below the thick curve
         self.lines["point"] = point_marker(ax, "operating point (demand):\nspeed needed at L")
-        self.lines["capacity"], = ax.plot([], [], "D", ms=5, color="k", clip_on=False,
-                                          label="capacity at L:\npermissible speed")
+        self.lines["capacity"] = capacity_marker(ax, "capacity at L:\npermissible speed")
         side_legend(ax)
-        ax.set_title("Permissible screw speed against length between bearings", fontsize=10)
 
     def draw(self, x, r):
         ax, u = self.ax, self.units
@@ -138,11 +131,11 @@ class SpeedView(SchematicMixin, SectionView):
             self.lines["dn"].set_visible(False)
         else:
             self.lines["dn"].set_visible(True)
-            self.lines["dn"].set_ydata([to(r["dn"])] * 2)
+            set_level(self.lines["dn"], to(r["dn"]))
         req = to(r["required"])
         span = u.to_display(x["span"], "length")
         self.lines["point"].set_data([span], [req])
-        self.lines["need"].set_ydata([req, req])
+        set_level(self.lines["need"], req)
         self.lines["capacity"].set_data([span], [to(r["permissible"])])
         ax.set_xlim(0, nice_ceil(L[-1]))
         ax.set_ylim(*decade_limits(max(min(to(r["permissible_curve"]).min(), req), 1.0),

@@ -8,9 +8,11 @@ from ..sizing import Installation, Requirements
 from ..units import inch, lbf, lbf_in
 from .base import SectionView
 from .controls import ChoiceControl, NumberControl, length_control
-from .defaults import (EXPORT_MASS, conventions_for, length_grid, placeholder_ball, slow_move,
-                       support_choice, thread_screw)
-from .plots import decade_limits, nice_ceil, point_marker, side_legend
+from .defaults import (EXPORT_MASS, convention_choice, lead_control, length_grid,
+                       placeholder_ball, root_diameter_control, screw_length_control,
+                       slow_move, support_choice, thread_screw)
+from .plots import (capacity_marker, decade_limits, demand_line, lesson_axes, nice_ceil,
+                    point_marker, set_level, side_legend)
 from .schematic import CASE_COLOURS, SUPPORT_LABELS, SchematicMixin
 from .tables import Row
 
@@ -23,15 +25,12 @@ class ThrustView(SchematicMixin, SectionView):
 
     def _build_controls(self):
         u = self.units
-        self.add(length_control("root_diameter", "root diameter d", 0.75 * inch, 0.1 * inch, 3 * inch,
-                         (0.01, 0.5), u))
-        self.add(length_control("screw_length", "screw length", 48 * inch, 4 * inch, 200 * inch,
-                         (0.5, 10), u))
-        self.add(length_control("length", "nut-to-bearing length L", 40 * inch, 2 * inch, 200 * inch,
-                         (0.5, 10), u))
+        self.add(root_diameter_control(u))
+        self.add(screw_length_control("screw_length", "screw length", u))
+        self.add(screw_length_control("length", "nut-to-bearing length L", u, 40 * inch,
+                                      2 * inch))
         self.add(support_choice())
-        self.add(ChoiceControl("convention", "end-fixity factors", conventions_for("buckling"),
-                               "article"))
+        self.add(convention_choice("buckling"))
         self.add(NumberControl("continuous", "continuous (RMS) thrust", "force", 100 * lbf,
                                1 * lbf, 10_000 * lbf, {"inch": 10, "metric": 50}, u))
         self.add(NumberControl("peak", "peak thrust", "force", 300 * lbf, 1 * lbf,
@@ -43,7 +42,7 @@ class ThrustView(SchematicMixin, SectionView):
                                               ("Acme, bronze nut", "bronze")], "bronze"))
         self.add(length_control("nut_length", "nut length (Acme)", 1.0 * inch, 0.25 * inch,
                                 6 * inch, (0.05, 1), u))
-        self.add(length_control("lead", "lead l", 0.2 * inch, 0.02 * inch, 1.0 * inch, (0.01, 0.5), u))
+        self.add(lead_control(u))
         self.add(NumberControl("efficiency", "efficiency η", "percent", 0.40, 0.05, 0.95,
                                {"inch": 1, "metric": 1}, u))
         self.add(NumberControl("motor_torque", "motor torque available", "torque",
@@ -152,24 +151,18 @@ class ThrustView(SchematicMixin, SectionView):
         return axis, slow_move(x["length"]), screw, inst, motor, Requirements()
 
     def _build_plot(self):
-        fig = self.figure
-        fig.subplots_adjust(left=0.1, right=0.69, top=0.9, bottom=0.14)
-        ax = self.ax = fig.add_subplot()
-        ax.set_yscale("log")
-        ax.grid(True, which="both", alpha=0.3)
+        ax = self.ax = lesson_axes(self.figure, "Permissible column load Pcr/S against length",
+                                   log_y=True)
         for s in supports.SUPPORT_CASES:
             self.lines[s], = ax.plot([], [], color=CASE_COLOURS[s], label=SUPPORT_LABELS[s])
-        self.lines["thrust"] = ax.axhline(1.0, color="k", ls="--", lw=1,
-                                          label="demand: peak thrust")
+        self.lines["thrust"] = demand_line(ax, "demand: peak thrust")
         # demand against capacity at your L, as in 02: lines['point'] (the circle) is the
         # demand, lines['capacity'] (the diamond) the capacity on the chosen curve at your L
         self.lines["point"] = point_marker(ax, "operating point (demand):\npeak thrust at L")
-        self.lines["capacity"], = ax.plot([], [], "D", ms=5, color="k", clip_on=False,
-                                          label="capacity at L: Pcr/S")
+        self.lines["capacity"] = capacity_marker(ax, "capacity at L: Pcr/S")
         legend = side_legend(ax)
         legend.set_title("capacity Pcr/S (thick: yours)", prop={"size": 10})
         legend.set_alignment("left")
-        ax.set_title("Permissible column load Pcr/S against length", fontsize=10)
 
     def draw(self, x, r):
         ax, u = self.ax, self.units
@@ -185,7 +178,7 @@ class ThrustView(SchematicMixin, SectionView):
                 line.set_data([], [])
             line.set_linewidth(3.0 if s == x["supports"] else 1.2)
         peak = u.to_display(x["peak"], "force")
-        self.lines["thrust"].set_ydata([peak, peak])
+        set_level(self.lines["thrust"], peak)
         self.lines["capacity"].set_data([u.to_display(x["length"], "length")],
                                         [u.to_display(r["permissible"], "force")])
         self.lines["point"].set_data([u.to_display(x["length"], "length")], [peak])
