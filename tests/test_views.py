@@ -697,6 +697,26 @@ def test_backlash_plot_runs_along_the_distance_travelled():
     assert v.lines["point"].get_data()[0][0] == pytest.approx(15.0)
 
 
+@pytest.mark.parametrize("cls, name, typed", [
+    (views.ThrustView, "screw_length", 1 * inch),        # below the nut-to-bearing minimum
+    (views.SpeedView, "root_diameter", 4.5 * inch),      # above the ball-centre maximum
+    (views.BacklashView, "first", -1 * inch)],           # below the return target's minimum
+    ids=["01", "02", "04"])
+def test_a_bounding_input_typed_out_of_range_gives_its_message_not_a_traceback(cls, name,
+                                                                               typed):
+    """A typed value outside a control's range that bounds another control set that one's
+    maximum below its minimum: the slider refused it (TraitError 'setting max < min') and the
+    page showed a traceback. Now the input's own message is shown and the last result kept."""
+    v = cls(units="inch")
+    before = v.table.value
+    v.controls[name].value = typed
+    assert v.error and v.error.startswith(v.controls[name].label + ": got"), v.error
+    assert v.table.value == before
+    for c in v.controls.values():
+        if isinstance(c, views.NumberControl):
+            assert c.slider.min <= c.slider.max
+
+
 # --- 04: preload and stiffness ------------------------------------------------------------------
 
 def test_preload_view_gives_the_hand_derivation():

@@ -250,15 +250,22 @@ class NumberControl:
         self._set(si)
 
     def set_range(self, lo=None, hi=None, reason=""):
-        """Change the bounds (SI), e.g. when another input bounds this one; clamps the value."""
-        if (lo is None or lo == self.lo) and (hi is None or hi == self.hi):
+        """Change the bounds (SI), e.g. when another input bounds this one; clamps the value.
+
+        A bound that would cross the other one stops at it (the range shrinks to one value):
+        the bounding input was typed outside its own range, and its own message says so."""
+        lo = self.lo if lo is None else lo
+        hi = self.hi if hi is None else hi
+        if hi < lo:
+            if hi != self.hi:
+                hi = lo
+            else:
+                lo = hi
+        if lo == self.lo and hi == self.hi:
             return
         si = self._si
         inside = self.lo * (1 - 1e-9) <= si <= self.hi * (1 + 1e-9) or self.lo == si
-        if lo is not None:
-            self.lo = lo
-        if hi is not None:
-            self.hi = hi
+        self.lo, self.hi = lo, hi
         self.reason = reason
         # a value inside the old range follows the moved bound; a typed value outside it is
         # left alone so that si() reports it
