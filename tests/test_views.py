@@ -717,6 +717,24 @@ def test_a_bounding_input_typed_out_of_range_gives_its_message_not_a_traceback(c
             assert c.slider.min <= c.slider.max
 
 
+@pytest.mark.parametrize("cls, choice, off, unused", [
+    (views.ThrustView, "nut", "bronze", ("ball", "nut_length")),
+    (views.SpeedView, "nut", "rolled", ("none", "ball_diameter"))], ids=["01", "02"])
+def test_a_control_no_result_reads_is_switched_off(cls, choice, off, unused):
+    """02 with an Acme nut kept the ball-centre diameter live (nothing reads it: no DN limit)
+    and 01 with a ball nut the Acme nut length; moving them changed nothing on the page. They
+    are greyed out now, and the review report lists them as not used."""
+    v = cls(units="inch")
+    value, name = unused
+    assert not v.controls[name].disabled and v.controls[choice].value == off
+    v.controls[choice].value = value
+    assert v.controls[name].disabled and v.controls[name].slider.disabled
+    line = next(ln for ln in v.review_part().inputs if ln.label == v.controls[name].label)
+    assert line.note == "not used"
+    v.controls[choice].value = off
+    assert not v.controls[name].disabled
+
+
 # --- 04: preload and stiffness ------------------------------------------------------------------
 
 def test_preload_view_gives_the_hand_derivation():

@@ -43,6 +43,8 @@ class SpeedView(SchematicMixin, SectionView):
         d = self.controls["root_diameter"].raw()
         self.controls["ball_diameter"].set_range(
             lo=d, reason=" (the ball-centre diameter exceeds the root diameter)")
+        # only a ball nut's DN limit reads it
+        self.controls["ball_diameter"].disabled = self.controls["nut"].value == "none"
 
     def compute(self, x):
         d, L, case, conv = x["root_diameter"], x["span"], x["supports"], x["convention"]

@@ -57,6 +57,7 @@ class ThrustView(SchematicMixin, SectionView):
         cont = c["continuous"].raw()
         c["peak"].set_range(lo=cont, hi=max(20_000 * lbf, 5 * cont),
                             reason=" (peak thrust is at least the continuous thrust)")
+        c["nut_length"].disabled = c["nut"].value == "ball"     # an Acme nut's size only
 
     def compute(self, x):
         d, L, case, conv = x["root_diameter"], x["length"], x["supports"], x["convention"]
