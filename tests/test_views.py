@@ -735,6 +735,15 @@ def test_a_control_no_result_reads_is_switched_off(cls, choice, off, unused):
     assert not v.controls[name].disabled
 
 
+def test_a_range_message_writes_small_bounds_out():
+    """03 in inch-pound said 'must lie between 3.937e-05 and 0.07874 in' where the box shows
+    0.00003937; the bounds are written out as plain numbers now."""
+    v = views.AccuracyView(units="inch")
+    v.controls["need_accuracy"].value = 0.0
+    assert "must lie between 0.00003937 and 0.07874 in" in v.error, v.error
+    assert "e-0" not in v.error
+
+
 # --- 04: preload and stiffness ------------------------------------------------------------------
 
 def test_preload_view_gives_the_hand_derivation():

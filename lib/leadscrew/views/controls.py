@@ -9,7 +9,7 @@ import ipywidgets as widgets
 
 from ..errors import InputError
 from ..units import INCH, unit_system
-from .tables import UNIT_NAMES, fmt, round_display
+from .tables import UNIT_NAMES, plain_fmt, round_display
 
 
 def label_html(label, unit):
@@ -236,7 +236,7 @@ class NumberControl:
             unit = self.units.label(self.kind)
             lo, hi = self._display(self.lo), self._display(self.hi)
             raise InputError(self.label, self._display(x),
-                             f"must lie between {fmt(lo)} and {fmt(hi)} {unit}".rstrip()
+                             f"must lie between {plain_fmt(lo)} and {plain_fmt(hi)} {unit}".rstrip()
                              + self.reason, unit=unit)
         return x
 

@@ -18,6 +18,14 @@ def fmt(x, sig=4):
     return number(x, sig)
 
 
+def plain_fmt(x, sig=4):
+    """:func:`fmt`, except that a number from 1e-8 to 1e-4 is written out (0.00003937 in, as
+    the control's box shows it) rather than in powers of ten: for the bounds in a message."""
+    if x and 1e-8 <= abs(x) < 1e-4:
+        return f"{x:.{sig - 1 - math.floor(math.log10(abs(x)))}f}"
+    return fmt(x, sig)
+
+
 def round_display(x):
     """A display value rounded to 6 significant digits (no 0.75000000001 in the readout)."""
     return float(f"{x:.6g}")
