@@ -78,7 +78,7 @@ def root_diameter_control(units):
 
 def screw_length_control(name, label, units, value=48 * inch, lo=4 * inch):
     """A length along the screw (its length, the span between bearings, the nut's distance):
-    48 in to start, up to 200 in, on steps of 0.5 in or 10 mm."""
+    ``value`` to start (48 in), from ``lo`` (4 in) to 200 in, on steps of 0.5 in or 10 mm."""
     return length_control(name, label, value, lo, 200 * inch, (0.5, 10), units)
 
 
