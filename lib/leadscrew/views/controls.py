@@ -15,12 +15,15 @@ from .tables import UNIT_NAMES, plain_fmt, round_display
 def label_html(label, unit):
     """A control's name with its unit in brackets, as HTML. The last word and ``[unit]`` stay on
     one line: a long name wraps between its words in the narrow label column, never before the
-    unit or inside it (after the '/' of 'N/µm')."""
+    unit or inside it (after the '/' of 'N/µm'), and its two lines sit close together (a
+    block of 16-px lines, not two of the widget row's 28 px)."""
     if not unit:
         return html.escape(label)
     head, _, last = label.rpartition(" ")
-    return (html.escape(head + " ") if head else "") + \
-        f"<span style='white-space:nowrap'>{html.escape(f'{last} [{unit}]')}</span>"
+    return ("<span style='display:inline-block;line-height:16px'>"
+            + (html.escape(head + " ") if head else "")
+            + f"<span style='white-space:nowrap'>{html.escape(f'{last} [{unit}]')}</span>"
+            + "</span>")
 
 
 class NumberControl:
