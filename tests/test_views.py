@@ -64,13 +64,18 @@ def shown_text(label_html, system):
 def test_a_long_label_wraps_between_words_never_before_or_inside_its_unit():
     """03 at 1366 px: 'axial force while positioning [N]' put '[N]' on a line of its own and
     'axial stiffness of the axis [N/µm]' broke after the '/'; the last word and the unit now
-    stay together in a span that does not wrap."""
+    stay together in a span that does not wrap, in a block of close lines."""
     v = views.AccuracyView(units="metric")
     for name, tail in (("axial_force", "positioning [N]"), ("stiffness", "axis [N/µm]")):
         label = v.controls[name].name_label.value
         assert f"<span style='white-space:nowrap'>{tail}</span>" in label, label
     assert shown_text(v.controls["stiffness"].name_label.value, "inch") == \
         "axial stiffness of the axis [lbf/in]"
+    # a drop-down's long label wraps with the same close lines (05: 'motor steps or encoder
+    # counts per rev' stood on two 28-px lines)
+    counts = views.ResolutionView().controls["counts"].name_label.value
+    assert counts == "<span style='display:inline-block;line-height:16px'>motor steps or " \
+        "encoder counts per rev</span>"
 
 
 def test_labels_hold_each_systems_unit_and_a_toggle_sends_no_label():

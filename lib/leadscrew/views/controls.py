@@ -13,17 +13,17 @@ from .tables import UNIT_NAMES, plain_fmt, round_display
 
 
 def label_html(label, unit):
-    """A control's name with its unit in brackets, as HTML. The last word and ``[unit]`` stay on
-    one line: a long name wraps between its words in the narrow label column, never before the
-    unit or inside it (after the '/' of 'N/µm'), and its two lines sit close together (a
-    block of 16-px lines, not two of the widget row's 28 px)."""
-    if not unit:
-        return html.escape(label)
-    head, _, last = label.rpartition(" ")
-    return ("<span style='display:inline-block;line-height:16px'>"
-            + (html.escape(head + " ") if head else "")
-            + f"<span style='white-space:nowrap'>{html.escape(f'{last} [{unit}]')}</span>"
-            + "</span>")
+    """A control's name with its unit in brackets (none without ``unit``), as HTML. The last
+    word and ``[unit]`` stay on one line: a long name wraps between its words in the narrow
+    label column, never before the unit or inside it (after the '/' of 'N/µm'), and its two
+    lines sit close together (a block of 16-px lines, not two of the widget row's 28 px)."""
+    if unit:
+        head, _, last = label.rpartition(" ")
+        text = (html.escape(head + " ") if head else "") + \
+            f"<span style='white-space:nowrap'>{html.escape(f'{last} [{unit}]')}</span>"
+    else:
+        text = html.escape(label)
+    return f"<span style='display:inline-block;line-height:16px'>{text}</span>"
 
 
 class NumberControl:
@@ -287,7 +287,8 @@ class ChoiceControl:
                          layout=widgets.Layout(width="auto" if buttons else "330px"))
         if buttons:
             self.input.style.button_width = "150px"
-        self.name_label = widgets.HTML(html.escape(label), layout=widgets.Layout(width="200px"))
+        self.name_label = widgets.HTML(label_html(label, ""),
+                                       layout=widgets.Layout(width="200px"))
         self.widget = widgets.HBox([self.name_label, self.input])
         self.widget.add_class(f"ls-choice-{name}")
 
