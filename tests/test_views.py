@@ -52,10 +52,30 @@ def test_unit_toggle_changes_labels_not_results(cls):
 
 def shown_text(label_html, system):
     """The text of a control's label the page shows in unit ``system``: the span of that
-    system (the page's CSS hides the other's), or the label where it has no spans."""
+    system (the page's CSS hides the other's), or the label where it has no spans; inner tags
+    dropped, entities read, as the browser's innerText gives it."""
+    import html
     import re
-    spans = dict(re.findall(r"<span class='ls-u-(\w+)'>([^<]*)</span>", label_html))
-    return spans[system] if spans else label_html
+    parts = re.split(r"<span class='ls-u-(\w+)'>", label_html)
+    spans = {name: body[:-len("</span>")] for name, body in zip(parts[1::2], parts[2::2])}
+    return html.unescape(re.sub(r"<[^>]+>", "", spans[system] if spans else label_html))
+
+
+def test_a_long_label_wraps_between_words_never_before_or_inside_its_unit():
+    """03 at 1366 px: 'axial force while positioning [N]' put '[N]' on a line of its own and
+    'axial stiffness of the axis [N/µm]' broke after the '/'; the last word and the unit now
+    stay together in a span that does not wrap, in a block of close lines."""
+    v = views.AccuracyView(units="metric")
+    for name, tail in (("axial_force", "positioning [N]"), ("stiffness", "axis [N/µm]")):
+        label = v.controls[name].name_label.value
+        assert f"<span style='white-space:nowrap'>{tail}</span>" in label, label
+    assert shown_text(v.controls["stiffness"].name_label.value, "inch") == \
+        "axial stiffness of the axis [lbf/in]"
+    # a drop-down's long label wraps with the same close lines (05: 'motor steps or encoder
+    # counts per rev' stood on two 28-px lines)
+    counts = views.ResolutionView().controls["counts"].name_label.value
+    assert counts == "<span style='display:inline-block;line-height:16px'>motor steps or " \
+        "encoder counts per rev</span>"
 
 
 def test_labels_hold_each_systems_unit_and_a_toggle_sends_no_label():
@@ -638,6 +658,113 @@ def test_plots_read_on_a_projector(cls):
     assert markers and all(not m.get_clip_on() for m in markers)
     controls = 200 + 180 + 95 + 60 + 16 + 12           # label, slider, box, unit, margin, gaps
     assert controls + v.figure.get_figwidth() * v.figure.dpi <= 1366 - 2 * 20
+
+
+@pytest.mark.parametrize("units", ["inch", "metric"])
+@pytest.mark.parametrize("cls", list(views.VIEWS.values()) + [views.PreloadView],
+                         ids=lambda c: c.__name__)
+def test_no_plot_text_is_cut_off_at_the_figures_edge(cls, units):
+    """Everything each axes draws (ticks, labels, title, legend) lies inside the figure: 02's
+    legend entry 'capacity: permissible speed' ran 3 px past the right edge ('speec') and 04's
+    'load − command' label past the left one."""
+    fig = cls(units=units).figure
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    for ax in fig.axes:
+        box = ax.get_tightbbox(renderer)
+        assert box.x0 >= 0 and box.y0 >= 0, (box, ax.get_ylabel())
+        assert box.x1 <= fig.bbox.width and box.y1 <= fig.bbox.height, box
+
+
+def tick_labels(axis):
+    """The tick labels an axis draws (major and minor), as text."""
+    axis.figure.canvas.draw()
+    lo, hi = sorted(axis.get_view_interval())
+    ticks = axis.get_major_ticks() + axis.get_minor_ticks()
+    return [t.label1.get_text() for t in ticks
+            if t.label1.get_visible() and t.label1.get_text()
+            and lo * (1 - 1e-9) <= t.get_loc() <= hi * (1 + 1e-9)]
+
+
+def test_plot_ticks_are_plain_grouped_numbers():
+    """06's speed axis read '2500' (no thousands grouping) and 05's lead axis '10⁻¹' and
+    '10⁰' for leads of 0.02 to 1 in; a log axis that spans many decades (01's Pcr/S) keeps
+    powers of ten on every decade."""
+    letter = views.ReadersLetterView(units="inch")
+    assert "2,500" in tick_labels(letter.ax.yaxis)
+    assert "−0.50" in tick_labels(letter.ax.xaxis)               # a true minus sign
+    res = views.ResolutionView(units="inch")
+    lead = tick_labels(res.axes[-1].xaxis)
+    assert {"0.02", "0.05", "0.1", "0.2", "0.5", "1"} <= set(lead), lead
+    assert not any("10^" in t for t in lead)
+    assert "0.0001" in tick_labels(res.axes[0].yaxis)
+    assert "1,000" in tick_labels(views.ResolutionView(units="metric").axes[1].yaxis)
+    thrust_y = tick_labels(views.ThrustView(units="inch").ax.yaxis)
+    assert thrust_y and all(t.startswith("$10^{") for t in thrust_y), thrust_y
+    assert "1,000" in tick_labels(views.ThrustView(units="metric").ax.xaxis)
+
+
+def test_formula_notes_are_whole_formulas():
+    """01's Euler row read 'π³E·d⁴/64 with the steel modulus': no Fc, no L², not a load."""
+    note = views.ThrustView().row("Euler buckling load").note
+    assert note.startswith("Fc·π³E·d⁴/(64·L²)"), note
+
+
+def test_backlash_plot_runs_along_the_distance_travelled():
+    """04's plot ran against 'sample along the move' (0 to 298, a number of the program's
+    own); it runs against the distance the nut has travelled: 10 in out, 5 in back."""
+    v = views.BacklashView(units="inch")
+    x, _ = v.lines["commanded"].get_data()
+    assert x[0] == 0 and x[-1] == pytest.approx(15.0)
+    assert v.ax_err.get_xlabel() == "distance the nut has travelled [in]"
+    assert v.lines["point"].get_data()[0][0] == pytest.approx(15.0)
+
+
+@pytest.mark.parametrize("cls, name, typed", [
+    (views.ThrustView, "screw_length", 1 * inch),        # below the nut-to-bearing minimum
+    (views.SpeedView, "root_diameter", 4.5 * inch),      # above the ball-centre maximum
+    (views.BacklashView, "first", -1 * inch)],           # below the return target's minimum
+    ids=["01", "02", "04"])
+def test_a_bounding_input_typed_out_of_range_gives_its_message_not_a_traceback(cls, name,
+                                                                               typed):
+    """A typed value outside a control's range that bounds another control set that one's
+    maximum below its minimum: the slider refused it (TraitError 'setting max < min') and the
+    page showed a traceback. Now the input's own message is shown and the last result kept."""
+    v = cls(units="inch")
+    before = v.table.value
+    v.controls[name].value = typed
+    assert v.error and v.error.startswith(v.controls[name].label + ": got"), v.error
+    assert v.table.value == before
+    for c in v.controls.values():
+        if isinstance(c, views.NumberControl):
+            assert c.slider.min <= c.slider.max
+
+
+@pytest.mark.parametrize("cls, choice, off, unused", [
+    (views.ThrustView, "nut", "bronze", ("ball", "nut_length")),
+    (views.SpeedView, "nut", "rolled", ("none", "ball_diameter"))], ids=["01", "02"])
+def test_a_control_no_result_reads_is_switched_off(cls, choice, off, unused):
+    """02 with an Acme nut kept the ball-centre diameter live (nothing reads it: no DN limit)
+    and 01 with a ball nut the Acme nut length; moving them changed nothing on the page. They
+    are greyed out now, and the review report lists them as not used."""
+    v = cls(units="inch")
+    value, name = unused
+    assert not v.controls[name].disabled and v.controls[choice].value == off
+    v.controls[choice].value = value
+    assert v.controls[name].disabled and v.controls[name].slider.disabled
+    line = next(ln for ln in v.review_part().inputs if ln.label == v.controls[name].label)
+    assert line.note == "not used"
+    v.controls[choice].value = off
+    assert not v.controls[name].disabled
+
+
+def test_a_range_message_writes_small_bounds_out():
+    """03 in inch-pound said 'must lie between 3.937e-05 and 0.07874 in' where the box shows
+    0.00003937; the bounds are written out as plain numbers now."""
+    v = views.AccuracyView(units="inch")
+    v.controls["need_accuracy"].value = 0.0
+    assert "must lie between 0.00003937 and 0.07874 in" in v.error, v.error
+    assert "e-0" not in v.error
 
 
 # --- 04: preload and stiffness ------------------------------------------------------------------

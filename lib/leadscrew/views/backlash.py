@@ -9,7 +9,7 @@ from ..units import N, inch, mm, um
 from .base import SectionView
 from .controls import ChoiceControl, NumberControl, length_control
 from .defaults import EXPORT_MASS, EXPORT_SCREW, export_screw, slow_move
-from .plots import nice_ceil, point_marker, side_legend
+from .plots import lesson_axes, limit_line, nice_ceil, point_marker, set_level, side_legend
 from .tables import Row
 
 
@@ -86,7 +86,7 @@ class BacklashView(SectionView):
 
     def _build_plot(self):
         fig = self.figure
-        fig.subplots_adjust(left=0.11, right=0.69, top=0.92, bottom=0.12, hspace=0.35)
+        fig.subplots_adjust(left=0.12, right=0.69, top=0.92, bottom=0.12, hspace=0.35)
         self.ax, self.ax_err = fig.subplots(2, 1, sharex=True,
                                             gridspec_kw={"height_ratios": [1.6, 1]})
         ax, ae = self.ax, self.ax_err
@@ -95,8 +95,7 @@ class BacklashView(SectionView):
         self.lines["commanded"], = ax.plot([], [], color="#1f77b4", label="commanded (nut)")
         self.lines["load"], = ax.plot([], [], color="#d62728", ls="--", label="load")
         self.lines["error"], = ae.plot([], [], color="#d62728", lw=2)
-        self.lines["tolerance"] = ae.axhline(1.0, color="#2ca02c", ls="--", lw=1.2,
-                                             label="allowed error")
+        self.lines["tolerance"] = limit_line(ae, "allowed error")
         self.lines["point"] = point_marker(ae, "return target")
         side_legend(ax)
         side_legend(ae)
@@ -105,7 +104,9 @@ class BacklashView(SectionView):
 
     def draw(self, x, r):
         u = self.units
-        step = np.arange(r["path"].size)
+        # along the move: the distance the nut has travelled, out and back
+        step = u.to_display(np.concatenate([[0.0], np.cumsum(np.abs(np.diff(r["path"])))]),
+                            "length")
         c = u.to_display(r["path"], "length")
         y = u.to_display(r["load"], "length")
         err = u.to_display(r["load"] - r["path"], "small_length")
@@ -113,9 +114,9 @@ class BacklashView(SectionView):
         self.lines["load"].set_data(step, y)
         self.lines["error"].set_data(step, err)
         tol = u.to_display(x["tolerance"], "small_length")
-        self.lines["tolerance"].set_ydata([tol, tol])
+        set_level(self.lines["tolerance"], tol)
         self.lines["point"].set_data([step[-1]], [err[-1]])
-        self.ax.set_xlim(0, step[-1])
+        self.ax.set_xlim(0, nice_ceil(step[-1]))
         top = nice_ceil(max(c.max(), y.max()) * 1.05)
         self.ax.set_ylim(-0.05 * top, top)
         bl = u.to_display(x["backlash"], "small_length")
@@ -123,7 +124,7 @@ class BacklashView(SectionView):
         self.ax_err.set_ylim(-0.1 * etop, etop)
         self.ax.set_ylabel(f"position [{u.label('length')}]")
         self.ax_err.set_ylabel(f"load − command\n[{u.label('small_length')}]")
-        self.ax_err.set_xlabel("sample along the move")
+        self.ax_err.set_xlabel(f"distance the nut has travelled [{u.label('length')}]")
 
 
 HELD_LABELS_INV = [(v, k) for k, v in HELD_LABELS]
@@ -187,7 +188,7 @@ class PreloadView(SectionView):
         ]
         if x["preload"] > 0:
             rows.append(Row("peak force vs load that unloads the preload", x["force"], "force",
-                            r["lost_load"], note="2^1.5·F_pr (HIWIN, double nut)"))
+                            r["lost_load"], note="2√2·F_pr (HIWIN, double nut)"))
         rows += [
             Row("free play left on reversal", r["play"], "small_length",
                 note="0 while the preload holds, else b"),
@@ -201,19 +202,15 @@ class PreloadView(SectionView):
         return rows
 
     def _build_plot(self):
-        fig = self.figure
-        fig.subplots_adjust(left=0.11, right=0.69, top=0.9, bottom=0.15)
-        ax = self.ax = fig.add_subplot()
-        ax.grid(True, alpha=0.3)
+        ax = self.ax = lesson_axes(self.figure, "Lost motion on reversal against the nut's "
+                                   "distance", left=0.11, bottom=0.15)
         self.lines["free"], = ax.plot([], [], color="#d62728", ls="--",
                                       label="no preload: b + 2F/k")
         self.lines["curve"], = ax.plot([], [], color="#1f77b4", lw=2.5,
                                        label="your preload")
-        self.lines["tolerance"] = ax.axhline(1.0, color="#2ca02c", ls="--", lw=1.2,
-                                             label="allowed lost motion")
+        self.lines["tolerance"] = limit_line(ax, "allowed lost motion")
         self.lines["point"] = point_marker(ax, "operating point:\nyour nut position")
         side_legend(ax)
-        ax.set_title("Lost motion on reversal against the nut's distance", fontsize=10)
 
     def draw(self, x, r):
         u, ax = self.units, self.ax
@@ -222,7 +219,7 @@ class PreloadView(SectionView):
         self.lines["curve"].set_data(pos, e(r["curve"]))
         self.lines["free"].set_data(pos, e(r["curve_free"]))
         tol = e(x["tolerance"])
-        self.lines["tolerance"].set_ydata([tol, tol])
+        set_level(self.lines["tolerance"], tol)
         self.lines["point"].set_data([u.to_display(x["nut_distance"], "length")],
                                      [e(r["reversal"])])
         ax.set_xlim(0, nice_ceil(pos[-1]))

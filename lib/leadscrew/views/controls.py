@@ -10,7 +10,21 @@ import ipywidgets as widgets
 from .. import schema
 from ..errors import InputError
 from ..units import INCH, unit_system
-from .tables import UNIT_NAMES, fmt, round_display
+from .tables import UNIT_NAMES, plain_fmt, round_display
+
+
+def label_html(label, unit):
+    """A control's name with its unit in brackets (none without ``unit``), as HTML. The last
+    word and ``[unit]`` stay on one line: a long name wraps between its words in the narrow
+    label column, never before the unit or inside it (after the '/' of 'N/µm'), and its two
+    lines sit close together (a block of 16-px lines, not two of the widget row's 28 px)."""
+    if unit:
+        head, _, last = label.rpartition(" ")
+        text = (html.escape(head + " ") if head else "") + \
+            f"<span style='white-space:nowrap'>{html.escape(f'{last} [{unit}]')}</span>"
+    else:
+        text = html.escape(label)
+    return f"<span style='display:inline-block;line-height:16px'>{text}</span>"
 
 
 class NumberControl:
@@ -120,24 +134,22 @@ class NumberControl:
                 del self._kept[units]
         if text:
             self._show_text()
-        self.unit_label.value = self._labels(lambda unit: unit)
-        self.name_label.value = self._labels(
-            lambda unit: f"{self.label}" + (f" [{unit}]" if unit else ""))
+        self.unit_label.value = self._labels(html.escape)
+        self.name_label.value = self._labels(lambda unit: label_html(self.label, unit))
         sliders = {self._slider_units: slider, **{u: k[0] for u, k in self._kept.items()}}
         children = [self.name_label] + [sliders[u] for u in sorted(sliders)] + \
             list(self._texts.values()) + [self.unit_label]
         if list(self.widget.children) != children:
             self.widget.children = children
 
-    def _labels(self, text):
-        """HTML of ``text(unit)`` for every unit system of the toggle, each in a span the page's
-        CSS shows only while its system is on (:data:`~leadscrew.views.tables.TABLE_CSS`): a
-        unit toggle sends no label. One plain text where the unit is the same in each."""
-        shown = {name: text(unit_system(name).label(self.kind)) for name in UNIT_NAMES}
+    def _labels(self, markup):
+        """The HTML ``markup(unit)`` for every unit system of the toggle, each in a span the
+        page's CSS shows only while its system is on (:data:`~leadscrew.views.tables.TABLE_CSS`):
+        a unit toggle sends no label. One HTML text where the unit is the same in each."""
+        shown = {name: markup(unit_system(name).label(self.kind)) for name in UNIT_NAMES}
         if self.units.name not in shown or len(set(shown.values())) == 1:
-            return html.escape(text(self.units.label(self.kind)))
-        return "".join(f"<span class='ls-u-{name}'>{html.escape(s)}</span>"
-                       for name, s in shown.items())
+            return markup(self.units.label(self.kind))
+        return "".join(f"<span class='ls-u-{name}'>{s}</span>" for name, s in shown.items())
 
     @property
     def text(self):
@@ -228,7 +240,7 @@ class NumberControl:
             unit = self.units.label(self.kind)
             lo, hi = self._display(self.lo), self._display(self.hi)
             raise InputError(self.label, self._display(x),
-                             f"must lie between {fmt(lo)} and {fmt(hi)} {unit}".rstrip()
+                             f"must lie between {plain_fmt(lo)} and {plain_fmt(hi)} {unit}".rstrip()
                              + self.reason, unit=unit)
         return x
 
@@ -242,15 +254,22 @@ class NumberControl:
         self._set(si)
 
     def set_range(self, lo=None, hi=None, reason=""):
-        """Change the bounds (SI), e.g. when another input bounds this one; clamps the value."""
-        if (lo is None or lo == self.lo) and (hi is None or hi == self.hi):
+        """Change the bounds (SI), e.g. when another input bounds this one; clamps the value.
+
+        A bound that would cross the other one stops at it (the range shrinks to one value):
+        the bounding input was typed outside its own range, and its own message says so."""
+        lo = self.lo if lo is None else lo
+        hi = self.hi if hi is None else hi
+        if hi < lo:
+            if hi != self.hi:
+                hi = lo
+            else:
+                lo = hi
+        if lo == self.lo and hi == self.hi:
             return
         si = self._si
         inside = self.lo * (1 - 1e-9) <= si <= self.hi * (1 + 1e-9) or self.lo == si
-        if lo is not None:
-            self.lo = lo
-        if hi is not None:
-            self.hi = hi
+        self.lo, self.hi = lo, hi
         self.reason = reason
         # a value inside the old range follows the moved bound; a typed value outside it is
         # left alone so that si() reports it
@@ -269,7 +288,8 @@ class ChoiceControl:
                          layout=widgets.Layout(width="auto" if buttons else "330px"))
         if buttons:
             self.input.style.button_width = "150px"
-        self.name_label = widgets.HTML(html.escape(label), layout=widgets.Layout(width="200px"))
+        self.name_label = widgets.HTML(label_html(label, ""),
+                                       layout=widgets.Layout(width="200px"))
         self.widget = widgets.HBox([self.name_label, self.input])
         self.widget.add_class(f"ls-choice-{name}")
 
