@@ -1190,7 +1190,7 @@ def test_purchasing_states_the_rating_basis_and_the_required_ca_on_it(tmp_path):
         need = rating_on_basis(rep.quantities["required_dynamic_rating"].value, a.screw.lead,
                                a.screw.rating_basis)
         assert bought["required Ca"][0] == pytest.approx(need, rel=1e-6)        # N (metric)
-        assert ("10^6 inches" in bought["rating basis"][0]) == (label == "in")
+        assert ("10⁶ inches" in bought["rating basis"][0]) == (label == "in")
     # the inch basis asks for (lead / 1 in)^(1/3) of the ISO value: 40 mm lead -> 1.166
     assert need / rep.quantities["required_dynamic_rating"].value == pytest.approx(
         (0.040 / 0.0254) ** (1 / 3), rel=1e-12)

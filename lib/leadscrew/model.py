@@ -382,9 +382,9 @@ def declare(ev):
                          equivalent_all_phase(loaded, dist)))
             fw = v("requirements.load_factor")
             basis = step("rating_basis_travel", "length", "travel of the rating's basis: "
-                         "10^6 of it (one lead: 10^6 revolutions, ISO 3408-5)",
+                         "10⁶ of it (one lead: 10⁶ revolutions, ISO 3408-5)",
                          basis_travel(ev.text("screw.rating_basis"), lead))
-            Ca = q("dynamic_rating_iso", "force", "dynamic rating on the ISO basis of 10^6 "
+            Ca = q("dynamic_rating_iso", "force", "dynamic rating on the ISO basis of 10⁶ "
                    "revolutions, C·(basis travel / lead)^(1/3)",
                    rating_on_revolutions(v("screw.dynamic_rating"), lead, basis))
             L = q("life_revolutions", "revolutions", "rating life in revolutions",

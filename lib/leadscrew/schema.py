@@ -228,7 +228,7 @@ FIELDS = (
     _f("screw", "length", "length", "overall screw length"),
     _f("screw", "dynamic_rating", "force", "dynamic load rating Ca", optional=True, high=1e8),
     _f("screw", "rating_basis", None, "basis of the dynamic rating ('1e6 rev': ISO 3408-5, "
-       "10^6 revolutions; '1e6 in': 10^6 inches of travel, inch catalogues)", "choice",
+       "10⁶ revolutions; '1e6 in': 10⁶ inches of travel, inch catalogues)", "choice",
        choices="rating_bases"),
     _f("screw", "static_rating", "force", "static load rating C0a", optional=True, high=1e8),
     _f("screw", "nut_rating", "force", "nut load rating (thread screws)", optional=True,

@@ -32,11 +32,11 @@ __all__ = ["PURCHASE_FIELDS", "write_purchasing"]
 _END_TEXT = {"fixed": "fixed bearing (angular-contact pair, locknut)",
              "supported": "support bearing (single radial bearing, free to float axially)",
              "free": "no bearing (free end)"}
-_RATING_BASIS = ("ISO 3408-5: basic ratings for 10^6 revolutions (90 % reliability); "
+_RATING_BASIS = ("ISO 3408-5: basic ratings for 10⁶ revolutions (90 % reliability); "
                  "static: contact stress limit")
 #: the text for a rating stated on 10^6 inches of travel (the inch catalogues)
-_RATING_BASIS_IN = ("dynamic rating for 10^6 inches of travel (90 % reliability), as the "
-                    "inch catalogue states it; the sizing converts it to 10^6 revolutions")
+_RATING_BASIS_IN = ("dynamic rating for 10⁶ inches of travel (90 % reliability), as the "
+                    "inch catalogue states it; the sizing converts it to 10⁶ revolutions")
 _NOT_READY, _READY = "NOT READY", "READY"
 _BUYER_HINT = "(yellow: for the buyer or supplier to fill in)"
 _RED_FILL, _GREEN_FILL, _YELLOW_FILL = RED_DXF, GREEN_DXF, YELLOW_DXF
