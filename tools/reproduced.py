@@ -17,7 +17,6 @@ from leadscrew.life import (equivalent_load, life_hours, life_revolutions, prelo
 from leadscrew.motion import Axis, MoveProfile, phases
 from leadscrew.resolution import travel_per_degree
 from leadscrew.backlash import load_positions, preload_lost_load
-from leadscrew.backlash import load_positions
 from leadscrew.nuts import bearing_pressure, thread_bearing_area
 from leadscrew.stiffness import minimum_shaft_stiffness
 from leadscrew.speed import (allowable_speed, critical_speed_article, critical_speed_beam,
