@@ -1,12 +1,13 @@
 # Two commands set everything up on a fresh machine:
-#   make lab    the workbook in JupyterLab          make test   the whole test suite
-# Also: make app (review mode in Voila), make sheet (an example Excel workbook), make bench.
+#   make lab    the workbook in JupyterLab          make test   the everyday test suite
+# Also: make check (every test: LibreOffice, Gnumeric, Chromium, the server; what CI runs),
+# make app (review mode in Voila), make sheet (an example Excel workbook), make bench.
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: lab test app sheet bench clean
+.PHONY: lab test check app sheet bench clean
 
 $(STAMP): requirements.txt pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -23,12 +24,19 @@ app: $(STAMP)
 	$(BIN)/voila --no-browser --port=8866 --Voila.ip=127.0.0.1 notebooks/
 
 # Tests keep Jupyter, IPython and matplotlib configuration in a throw-away folder.
-test: $(STAMP)
-	@tmp=$$(mktemp -d) && \
+# make test leaves out the tests that run a system program (mark `external`); make check runs
+# every test, and is what CI runs.
+PYTEST = tmp=$$(mktemp -d) && \
 	JUPYTER_CONFIG_DIR=$$tmp/jupyter JUPYTER_DATA_DIR=$$tmp/jupyter-data \
 	JUPYTER_RUNTIME_DIR=$$tmp/jupyter-runtime IPYTHONDIR=$$tmp/ipython MPLCONFIGDIR=$$tmp/mpl \
 	MPLBACKEND=Agg LEADSCREW_TMP=$$tmp \
-	$(BIN)/python -m pytest $(PYTEST_ARGS); status=$$?; rm -rf $$tmp; exit $$status
+	$(BIN)/python -m pytest
+
+test: $(STAMP)
+	@$(PYTEST) -m "not external" $(PYTEST_ARGS); status=$$?; rm -rf $$tmp; exit $$status
+
+check: $(STAMP)
+	@$(PYTEST) $(PYTEST_ARGS); status=$$?; rm -rf $$tmp; exit $$status
 
 sheet: $(STAMP)
 	$(BIN)/python -m leadscrew export data/cases/thk_transfer.toml -o out/thk_transfer.xlsx --force

@@ -25,7 +25,7 @@ from leadscrew.cases import load_case, parse_quantity
 from leadscrew.selection import screen
 from leadscrew.units import unit_system
 
-pytestmark = pytest.mark.slow
+pytestmark = pytest.mark.external
 
 ROOT = Path(__file__).resolve().parents[1]
 _spec = importlib.util.spec_from_file_location("screenshot", ROOT / "tools" / "screenshot.py")

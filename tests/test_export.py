@@ -125,7 +125,7 @@ def purchase_list(ws):
     return out
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_thk_workbook_formulas_equal_the_library(tmp_path):
     c = case("thk_transfer")
     path = export_case(c, tmp_path / "thk.xlsx")
@@ -138,7 +138,7 @@ def test_thk_workbook_formulas_equal_the_library(tmp_path):
 
 
 @pytest.mark.parametrize("name", ["article_acme", "vertical_axis", "teaching"])
-@pytest.mark.slow
+@pytest.mark.external
 def test_other_cases_equal_the_library(tmp_path, name):
     c = case(name)
     path = export_case(c, tmp_path / f"{name}.xlsx")
@@ -146,7 +146,7 @@ def test_other_cases_equal_the_library(tmp_path, name):
     assert compare(wb, reports_of(axes_of(c))) > 20
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_changed_inputs_recalculate_like_the_library(tmp_path):
     """Edit inputs as a reviewer would; the recalculated book equals size_axis on them."""
     path = export_case(case("thk_transfer"), tmp_path / "thk.xlsx")
@@ -175,7 +175,7 @@ def test_changed_inputs_recalculate_like_the_library(tmp_path):
     assert compare(out, reports, new_checks={"preload"}) >= 40
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_the_unit_system_is_fixed_not_silently_reinterpreted(tmp_path):
     """Changing the units cell would read every number in the other system (80 kg as 80 lb):
     the cell allows only the system written, with a message, and read-back refuses an edit."""
@@ -214,7 +214,7 @@ def test_numeric_inputs_carry_their_schema_limits(tmp_path):
     assert float(rules[f"C{row}"].formula2) == pytest.approx(30_000)      # 30 m in mm
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_machine_workbook_names_and_formulas(tmp_path):
     c = case("machine_xyz")
     path = export_case(c, tmp_path / "xyz.xlsx")
@@ -338,7 +338,7 @@ def test_candidates_and_purchasing(tmp_path):
     assert p.max_column == 3 and p.page_setup.orientation == "portrait"
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_read_case_of_an_edited_workbook_reloads_as_the_recalculated_book(tmp_path):
     """Edit inputs, read_case, dump_case, load_case: the reloaded case's size_axis reports equal
     the edited workbook as LibreOffice recalculates it."""
@@ -404,7 +404,7 @@ def _held_axes():
     return {"A": a, "B": b}
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_holding_locking_backlash_and_stiffness_are_live(tmp_path):
     axes = _held_axes()
     reports = reports_of(axes)
@@ -439,7 +439,7 @@ def test_holding_locking_backlash_and_stiffness_are_live(tmp_path):
     assert cell_of(out, "A_margin_backlash").value < 0
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_accuracy_budget_is_live_for_every_class_and_band(tmp_path):
     """The lead deviation is looked up on the Tables sheet by standard, grade and travel band:
     edit the class and the stroke (a band's upper edge, the next band, a transport class, an
@@ -479,7 +479,7 @@ def test_accuracy_budget_is_live_for_every_class_and_band(tmp_path):
             assert cell_of(wb, "Z_accuracy_class_rows").value == 1
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_read_case_keeps_a_ramp_time_as_a_ramp_time(tmp_path):
     """The Inputs sheet has the ramp time as an input next to the acceleration: the case's
     own one is filled in, read_case gives it back, and editing it recalculates the book."""
@@ -517,7 +517,7 @@ def test_read_case_keeps_a_ramp_time_as_a_ramp_time(tmp_path):
         read_case(edited)
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_critical_speed_under_axial_load_is_live(tmp_path):
     """The reader's letter in the book: P_cr of the speed span, N_c under the peak force and
     the critical-speed limit follow the yes/no input, the supports and the span like the
@@ -596,10 +596,10 @@ def test_read_case_keeps_cycles_per_hour(tmp_path):
     assert cell_of(out, "cycle_time").value == pytest.approx(4.0, rel=1e-9)   # 3600 s / 900
 
 
-@pytest.mark.slow
+@pytest.mark.external
 @pytest.mark.parametrize("name", ["thk_transfer", "article_acme", "vertical_axis", "teaching",
                                   "machine_xyz"])
-@pytest.mark.slow
+@pytest.mark.external
 def test_gnumeric_and_libreoffice_agree_with_the_library(tmp_path, name):
     """A second opinion on every number: both spreadsheet engines recalculate the exported book
     and each equals the library on every named quantity, margin, governing check and verdict,
@@ -615,7 +615,7 @@ def test_gnumeric_and_libreoffice_agree_with_the_library(tmp_path, name):
             assert governing_rows(wb, prefix(axis_name)) == [rep.governing.name], book
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_a_zero_limit_and_a_zero_margin_agree_everywhere(tmp_path):
     """A required backlash of 0 with a zero-backlash nut passes (margin 0) in the report, the
     notebook's table and the workbook; THK's resolution check sits exactly at its limit."""
@@ -745,7 +745,7 @@ def _purchase_after(tmp_path, path, engine):
     return wb, purchase_list(wb["Purchasing"])
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_purchasing_follows_edited_inputs_in_both_engines(tmp_path):
     """Edit the designation, the preload and the length on the Inputs sheet: after a
     recalculation in LibreOffice and in Gnumeric the RFQ shows the new order code, its maker
@@ -782,7 +782,7 @@ def test_purchasing_follows_edited_inputs_in_both_engines(tmp_path):
         assert got["sizing status"][0].startswith("READY" if rep.passed else "NOT READY")
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_a_failing_axis_is_not_ready_to_buy_in_both_engines(tmp_path):
     """Gantry X fails its inertia ratio: its column and the sheet's verdict say NOT READY in
     both engines, the passing axes READY; a single axis made to fail its life likewise."""
@@ -842,7 +842,7 @@ def test_concurrent_exports_to_one_new_file_one_wins_and_killed_exports_are_clea
     assert leftovers == [live.name]
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_a_tampered_workbook_is_refused_naming_the_cell_never_read_differently(tmp_path):
     """Each Inputs cell of an exported workbook set to a value it must not hold: read-back
     raises an InputError naming the cell (TRUE is no 1 kg, a date no number, 2.5 no number of
@@ -946,7 +946,7 @@ def test_every_formula_stores_the_librarys_value(tmp_path, name):
         "xl/workbook.xml").decode()
 
 
-@pytest.mark.slow
+@pytest.mark.external
 @pytest.mark.parametrize("name", ALL_CASES)
 def test_stored_values_equal_the_libreoffice_recalculation(tmp_path, name):
     """Every stored value (numbers to 1e-9, texts exactly) is what LibreOffice computes from
@@ -1088,6 +1088,7 @@ def pdf_pages(tmp_path, path):
     import re
     soffice = needs_program("soffice")
     needs_program("pdftotext")
+    needs_program("pdfinfo")
     profile = tmp_path / "pdf-profile"
     out = tmp_path / "pdf"
     subprocess.run([soffice, f"-env:UserInstallation=file://{profile}", "--headless",
@@ -1108,7 +1109,7 @@ def pdf_pages(tmp_path, path):
     return pages
 
 
-@pytest.mark.slow
+@pytest.mark.external
 @pytest.mark.parametrize("name", ALL_CASES)
 def test_the_workbook_prints_in_a_few_clean_pages(tmp_path, name):
     """The LibreOffice print of each example case: every page on the case's paper with its

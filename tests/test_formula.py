@@ -379,7 +379,7 @@ def test_the_purchasing_values_of_unusual_designs_come_from_their_formulas(tmp_p
         [lead_deviation(differs["profile"].stroke, "C5") / inch], rel=1e-12)
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_the_purchasing_values_of_unusual_designs_are_what_both_engines_compute(tmp_path):
     """The stored value of every formula of the Purchasing, Inputs and RFQ catalogue sheets
     is what LibreOffice and Gnumeric compute from it."""
@@ -406,7 +406,7 @@ def test_the_purchasing_values_of_unusual_designs_are_what_both_engines_compute(
                             assert got == want, where_
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_a_blank_quantity_is_one_in_both_engines(tmp_path):
     """The Purchasing quantity of a case whose quantity cell was cleared is 1 in LibreOffice
     and in Gnumeric (a blank looked up is "" in one and 0 in the other)."""

@@ -70,7 +70,7 @@ def _culled(server):
     return re.findall(r"Culling '\w+' kernel '[^']*' \(([0-9a-f-]{36})\)", server.log())
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_closed_tab_shuts_its_kernel_down(server, browser):
     assert server.wait_kernels(0, 60) == 0
     serve.load(browser, server, "02_speed", close="tab")
@@ -81,7 +81,7 @@ def test_closed_tab_shuts_its_kernel_down(server, browser):
     assert kernel not in _culled(server), "culled, not shut down by the page"
 
 
-@pytest.mark.slow
+@pytest.mark.external
 def test_lost_pages_are_culled_and_memory_stays_bounded(server, browser):
     assert server.wait_kernels(0, 60) == 0
     assert server.cull_settings() == (CULL, INTERVAL)
