@@ -379,3 +379,83 @@ def test_an_uploaded_machine_case_offers_its_axes():
     assert [k for _, k in v.axis_choice.input.options] == list(case.axes)
     round_trip = loads_case(dumps_case(v.export_case()), source="m.toml")
     assert set(round_trip.axes) == set(case.axes)
+
+
+# --- hostile text: nothing typed in a case reaches the page or the report as markup or CSS ----
+
+HOSTILE_AXIS = "<img src=x onerror=alert(1)>"
+
+
+def test_an_uploaded_axis_name_reaches_the_page_as_text_not_markup():
+    """An axis name written as an HTML element shows as its text in 07's upload message."""
+    text = example("machine_xyz.toml").read_text().replace("[axes.X.", f'[axes."{HOSTILE_AXIS}".')
+    v = views.SizingView(case=example("teaching.toml"))
+    case = v.add_case_text(text.encode(), "hostile.toml")
+    assert case is not None and HOSTILE_AXIS in case.axes, v.upload_error
+    status = v.upload_status.value
+    assert "<img" not in status
+    assert htmllib.escape(HOSTILE_AXIS) in status
+
+
+def _css_strings(style):
+    """Every double-quoted string of a style sheet, decoded as CSS Syntax Level 3 reads it
+    (section 4.3.5: a string ends at its unescaped quote; a bare line break makes it a bad
+    string), with the sheet left when each string is cut out."""
+    strings, rest, i = [], [], 0
+    while i < len(style):
+        c = style[i]
+        if c != '"':
+            rest.append(c)
+            i += 1
+            continue
+        i += 1
+        out = []
+        while True:
+            c = style[i]
+            assert c not in "\n\r\f", f"a line break ends the string early: {style[i - 20:i]!r}"
+            if c == '"':
+                i += 1
+                break
+            if c == "\\":
+                m = re.match(r"[0-9a-fA-F]{1,6} ?", style[i + 1:])
+                if m:
+                    out.append(chr(int(m.group().strip(), 16)))
+                    i += 1 + len(m.group())
+                else:
+                    out.append(style[i + 1])
+                    i += 2
+                continue
+            out.append(c)
+            i += 1
+        strings.append("".join(out))
+        rest.append('""')
+    return strings, "".join(rest)
+
+
+@pytest.mark.parametrize("name", ['x"\r} body { background: url(http://evil.example/) } p{"',
+                                  "a\nb\r\nc\\\"</style><script>alert(1)</script>",
+                                  "Axe µ² « quoted » ; } @import 'http://evil.example/a.css';"])
+def test_a_case_name_stays_inside_the_reports_footer_string(name):
+    """A case name with quotes, line breaks, backslashes, braces or ``</style>`` is the
+    footer's text and nothing else: the style sheet around it is the one a plain name gets."""
+    text = example("thk_transfer.toml").read_text()
+    plain = loads_case(text, source="plain.toml")
+    hostile = loads_case(re.sub(r'(?m)^name = ".*"$', lambda m: "name = " + json_string(name), text,
+                                count=1),
+                         source="hostile.toml")
+    assert hostile.name == name
+    styles = []
+    for case in (plain, hostile):
+        page = review.sizing_review(case)
+        style = page.split("<style>", 1)[1].split("</style>", 1)[0]
+        strings, rest = _css_strings(style)
+        styles.append(rest)
+        footer = [s for s in strings if s.endswith(case.name) or case.name in s]
+        assert footer, f"no CSS string holds the case name in {strings}"
+    assert styles[0] == styles[1]
+
+
+def json_string(text):
+    """``text`` as a TOML basic string (JSON's escapes are TOML's)."""
+    import json
+    return json.dumps(text)

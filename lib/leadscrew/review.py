@@ -396,9 +396,22 @@ def _e(text):
     return html.escape(str(text))
 
 
+#: characters written as themselves inside a CSS string; every other one is hex-escaped
+_CSS_PLAIN = frozenset("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789 .,:()-_")
+
+
 def _css_string(text):
-    return str(text).replace("\\", "\\\\").replace('"', '\\"').replace("\n", " ").replace(
-        "<", "\\3c ")
+    """``text`` as the inside of a double-quoted CSS string: every character but letters,
+    digits, space and ``.,:()-_`` written as a hex escape closed by one space (CSS Syntax
+    Level 3, section 4.3.7, "consume an escaped code point": the parser takes up to six hex
+    digits and the one white space after them), so no quote, backslash, line break (``\\n``,
+    ``\\r``, ``\\f``), ``<`` or control character can end the string, the rule or the style
+    element it stands in, and a space after an escaped character stays a space.
+
+    >>> _css_string('a"b\\r} c')
+    'a\\\\22 b\\\\d \\\\7d  c'
+    """
+    return "".join(c if c in _CSS_PLAIN else f"\\{ord(c):x} " for c in str(text))
 
 
 def _data_uri(png):

@@ -247,7 +247,8 @@ class SizingView(SectionView):
         self.upload_error = None
         axes = (f"axes {', '.join(case.axes)}" if case.machine else "one axis")
         self.upload_status.value = message_html(
-            f"opened <code>{html.escape(shown)}</code>: {html.escape(case.name)} ({axes}, "
+            f"opened <code>{html.escape(shown)}</code>: {html.escape(case.name)} "
+            f"({html.escape(axes)}, "
             f"{'inch-pound' if case.units == 'inch' else 'metric'} units); it is the chosen "
             "case", ok=True)
         return case
