@@ -8,6 +8,7 @@ program installed by hand on one machine cannot hide a missing install step in C
 import ast
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 from conftest import PROGRAMS
@@ -65,3 +66,25 @@ def test_ci_run_installs_the_listed_packages():
     out = subprocess.run([shutil.which("bash"), "-c", script], cwd=ROOT, capture_output=True, text=True,
                          env={"PATH": "/nonexistent"}, check=True).stdout.split()
     assert set(out) == set(PROGRAMS.values())
+
+
+def test_the_engine_mark_imports_no_widget():
+    """Importing every test file that carries the ``engine`` mark, and the library modules
+    whose doctests do, loads no widget or plotting module (a fresh interpreter, so what this
+    run has loaded does not count)."""
+    import conftest
+    files = [p for p in sorted(TESTS.glob("test_*.py"))
+             if p.name not in conftest._AROUND_THE_ENGINE and not conftest.reaches_widgets(p)]
+    lib = ROOT / "lib" / "leadscrew"
+    modules = [p for p in sorted(lib.glob("*.py")) if not conftest.reaches_widgets(p)]
+    assert len(files) >= 10 and len(modules) >= 20
+    script = "\n".join([
+        "import importlib, sys",
+        f"sys.path[:0] = [{str(TESTS)!r}, {str(ROOT / 'lib')!r}]",
+        f"for name in {[p.stem for p in files]!r}: importlib.import_module(name)",
+        f"for name in {[p.stem for p in modules]!r}: importlib.import_module('leadscrew.' + name)",
+        f"print(sorted({{m.split('.')[0] for m in sys.modules}} & {set(conftest.WIDGET_MODULES)!r}))",
+    ])
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                         check=True).stdout.strip()
+    assert out == "[]", f"the engine tests load {out}"

@@ -6,6 +6,7 @@ counts of each outcome are printed.
 """
 
 import collections
+import itertools
 import importlib
 import inspect
 import json
@@ -18,6 +19,8 @@ import pytest
 
 from leadscrew.cases import loads_case
 from leadscrew.errors import InputError
+
+from conftest import FULL, examples
 
 ROOT = Path(__file__).resolve().parents[1]
 MODULES = ("thrust", "speed", "accuracy", "backlash", "resolution", "life", "threads",
@@ -136,30 +139,35 @@ def test_every_case_file_field_refuses_each_bad_value_with_a_named_error():
     """Each example case with one field replaced: loading and sizing it either works (finite
     checks) or raises an InputError whose message names the file."""
     outcomes, wrong = collections.Counter(), []
-    for name, k, lines, m in _mutations():
-        for bad in CASE_HOSTILE:
-            text = "\n".join(lines[:k] + [m.group(1) + bad + m.group(3)] + lines[k + 1:])
-            where = f"{name}:{k + 1} {m.group(1).strip()} {bad}"
-            try:
-                case = loads_case(text, source=name)
-                for axis in case.axes.values():
-                    if axis.screw is not None:
-                        rep = axis.report()
-                        if not all(_finite(c.value) and _finite(c.margin) for c in rep.checks
-                                   if c.limit is not None):
-                            raise AssertionError("non-finite check")
-            except InputError as err:
-                outcomes["InputError"] += 1
-                if name not in str(err) and "axis" not in str(err):
-                    outcomes["message without the file"] += 1
-                continue
-            except Exception as err:             # noqa: BLE001 - what the test counts
-                outcomes[type(err).__name__] += 1
-                wrong.append(f"{where}: {type(err).__name__}: {err}")
-                continue
-            outcomes["accepted"] += 1
+    # make check: every (field, value) pair; make test: every fourth, which still meets each
+    # field and each value (19 values: the fourth pair moves on by three values a field)
+    step = 1 if FULL else 4
+    pairs = itertools.product(_mutations(), CASE_HOSTILE)
+    for i, ((name, k, lines, m), bad) in enumerate(pairs):
+        if i % step:
+            continue
+        text = "\n".join(lines[:k] + [m.group(1) + bad + m.group(3)] + lines[k + 1:])
+        where = f"{name}:{k + 1} {m.group(1).strip()} {bad}"
+        try:
+            case = loads_case(text, source=name)
+            for axis in case.axes.values():
+                if axis.screw is not None:
+                    rep = axis.report()
+                    if not all(_finite(c.value) and _finite(c.margin) for c in rep.checks
+                               if c.limit is not None):
+                        raise AssertionError("non-finite check")
+        except InputError as err:
+            outcomes["InputError"] += 1
+            if name not in str(err) and "axis" not in str(err):
+                outcomes["message without the file"] += 1
+            continue
+        except Exception as err:             # noqa: BLE001 - what the test counts
+            outcomes[type(err).__name__] += 1
+            wrong.append(f"{where}: {type(err).__name__}: {err}")
+            continue
+        outcomes["accepted"] += 1
     print("\ncase files, one bad field value per file:", dict(outcomes))
-    assert outcomes["InputError"] > 500
+    assert outcomes["InputError"] > 500 // step
     assert not wrong, "\n".join(wrong[:30])
 
 
@@ -179,7 +187,8 @@ def _value(lo, hi):
         lambda k: _wide if k == 0 else st.floats(min_value=lo, max_value=hi))
 
 
-@settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=examples(400), deadline=None,
+          suppress_health_check=[HealthCheck.too_slow])
 @given(mass=_value(0.1, 500), stroke=_value(0.01, 1.0), speed=_value(0.001, 2.0),
        accel=_value(0.1, 50), dwell=_value(0.0, 5.0), length=_value(1.0, 3.0),
        span=_value(0.1, 1.0), buckling=_value(0.1, 1.0), lead=_value(0.001, 0.05),
@@ -435,7 +444,7 @@ def test_hypothesis_over_case_file_fields_through_the_command_line():
     file and the field; the classes are counted."""
     counts = collections.Counter()
 
-    @settings(max_examples=200, deadline=None, derandomize=True, database=None,
+    @settings(max_examples=examples(200), deadline=None, derandomize=True, database=None,
               suppress_health_check=list(HealthCheck))
     @given(st.sampled_from(FIELD_PATHS).flatmap(
         lambda np_: st.tuples(st.just(np_), _case_values(_leaf(np_)))), st.integers(0, 7))
@@ -456,8 +465,8 @@ def test_hypothesis_over_case_file_fields_through_the_command_line():
 
     run()
     print("\nmutated case files (hypothesis):", dict(counts))
-    assert sum(v for k, v in counts.items() if k.startswith("InputError")) > 100
-    assert counts["accepted"] > 10
+    assert sum(v for k, v in counts.items() if k.startswith("InputError")) > examples(200) // 2
+    assert counts["accepted"] > examples(200) // 20
 
 
 def _leaf(name_path):
@@ -604,7 +613,8 @@ def test_hypothesis_over_tampered_workbooks_through_import():
     items = [(name, k) for name, (_, _, rows) in _BOOKS.items() for k in range(len(rows))]
     assert len(items) > 100
 
-    @settings(max_examples=40, deadline=None, derandomize=True, database=None, phases=_NO_SHRINK,
+    @settings(max_examples=examples(40), deadline=None, derandomize=True, database=None,
+              phases=_NO_SHRINK,
               suppress_health_check=list(HealthCheck))
     @given(st.sampled_from(items), _cell_values)
     @example(("machine_xyz.toml", 137), None)    # a blank rotor inertia: a TypeError before
@@ -615,7 +625,8 @@ def test_hypothesis_over_tampered_workbooks_through_import():
 
     run()
     print("\ntampered workbooks (hypothesis):", dict(counts))
-    assert counts["InputError naming the cell"] > 10 and counts["accepted"] > 5
+    assert counts["InputError naming the cell"] > examples(40) // 4 \
+        and counts["accepted"] > examples(40) // 8
 
 
 def test_mutated_case_files_as_a_subprocess_print_one_line_and_no_traceback():
@@ -662,7 +673,7 @@ def _reference_order(r, unique):
     return full[keep[full]]
 
 
-@settings(max_examples=60, deadline=None, derandomize=True, database=None)
+@settings(max_examples=examples(60), deadline=None, derandomize=True, database=None)
 @given(n_screws=st.integers(1, 6), per=st.integers(1, 3000), seed=st.integers(0, 2**32 - 1),
        top=st.integers(0, 40), min_margin=st.sampled_from([None, 0.0, 0.1]),
        shuffled=st.booleans())

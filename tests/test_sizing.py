@@ -20,6 +20,8 @@ from leadscrew.sizing import Installation, Requirements, Screw, size_axis
 from leadscrew.thrust import drive_torque
 from leadscrew.units import g, kg_cm2, mm, rpm
 
+from conftest import examples
+
 
 @pytest.fixture
 def thk():
@@ -96,7 +98,7 @@ def _profiles():
                      st.floats(0.0, 5.0))
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(st.floats(0.5, 500.0), st.sampled_from(["horizontal", "vertical-up", "vertical-down"]),
        st.floats(0.0, 0.3), st.floats(0.0, 50.0), _profiles())
 def test_rms_never_exceeds_peak(mass, orientation, mu, f, profile):
