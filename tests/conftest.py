@@ -77,6 +77,29 @@ def needs_program(name):
     pytest.skip(message)
 
 
+def load_script(path):
+    """The repository's script at ``path`` (e.g. "tools/screenshot.py") as a module."""
+    import importlib.util
+    file = Path(__file__).resolve().parents[1] / path
+    spec = importlib.util.spec_from_file_location(file.stem, file)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.fixture(scope="session")
+def browser():
+    """One headless Chromium for the whole test run (Playwright drives Debian's chromium:
+    no `playwright install`); each test opens its own pages in it."""
+    chromium = needs_program("chromium")
+    playwright = pytest.importorskip("playwright.sync_api")
+    args = load_script("tools/screenshot.py").ARGS
+    with playwright.sync_playwright() as p:
+        b = p.chromium.launch(executable_path=chromium, args=args)
+        yield b
+        b.close()
+
+
 @pytest.fixture
 def tmp_out(tmp_path):
     return tmp_path

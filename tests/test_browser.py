@@ -8,7 +8,6 @@ input boxes, the results tables and the messages.
 Needs Chromium (``apt-get install -y chromium``); skipped where it is missing, failed under CI.
 """
 
-import importlib.util
 import os
 import re
 import statistics
@@ -20,7 +19,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import needs_program
+from conftest import load_script, needs_program
 from leadscrew.cases import load_case, parse_quantity
 from leadscrew.selection import screen
 from leadscrew.units import unit_system
@@ -28,9 +27,7 @@ from leadscrew.units import unit_system
 pytestmark = pytest.mark.external
 
 ROOT = Path(__file__).resolve().parents[1]
-_spec = importlib.util.spec_from_file_location("screenshot", ROOT / "tools" / "screenshot.py")
-screenshot = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(screenshot)
+screenshot = load_script("tools/screenshot.py")
 ARGS, free_port = screenshot.ARGS, screenshot.free_port
 
 #: the lessons with a unit toggle, and the unit system each starts in
@@ -78,16 +75,6 @@ def voila(tmp_path_factory):
     except subprocess.TimeoutExpired:
         proc.kill()
     log.close()
-
-
-@pytest.fixture(scope="module")
-def browser():
-    chromium = needs_program("chromium")
-    playwright = pytest.importorskip("playwright.sync_api")
-    with playwright.sync_playwright() as p:
-        b = p.chromium.launch(executable_path=chromium, args=ARGS)
-        yield b
-        b.close()
 
 
 @pytest.fixture

@@ -31,6 +31,9 @@ RECALC_PROFILE = """<?xml version="1.0" encoding="UTF-8"?>
 """
 
 
+ALL_CASES = ["thk_transfer", "article_acme", "vertical_axis", "teaching", "machine_xyz"]
+
+
 def case(name):
     return load_case(CASES / f"{name}.toml")
 
@@ -64,6 +67,40 @@ def recalc_gnumeric(tmp_path, path):
     subprocess.run([ssconvert, "--recalc", str(path), str(target)], check=True,
                    capture_output=True, timeout=180, env=env)
     return target
+
+
+class ExampleBooks:
+    """Each example case exported once, and recalculated once by each engine when first asked
+    (LibreOffice converts every book in one run): the expensive set-up the tests share."""
+
+    def __init__(self, folder):
+        self.folder = folder
+        self._paths, self._lo, self._gnumeric = {}, None, {}
+
+    def path(self, name):
+        """The exported workbook of example ``name`` (not to be edited: copy it first)."""
+        if not self._paths:
+            for n in ALL_CASES:
+                self._paths[n] = export_case(case(n), self.folder / f"{n}.xlsx")
+        return self._paths[name]
+
+    def libreoffice(self, name):
+        """The workbook as LibreOffice recalculated it."""
+        if self._lo is None:
+            paths = [self.path(n) for n in ALL_CASES]
+            self._lo = dict(zip(ALL_CASES, recalc(self.folder / "lo", *paths)))
+        return self._lo[name]
+
+    def gnumeric(self, name):
+        """The workbook as Gnumeric recalculated it."""
+        if name not in self._gnumeric:
+            self._gnumeric[name] = recalc_gnumeric(self.folder, self.path(name))
+        return self._gnumeric[name]
+
+
+@pytest.fixture(scope="module")
+def books(tmp_path_factory):
+    return ExampleBooks(tmp_path_factory.mktemp("example-books"))
 
 
 def governing_rows(wb, prefix=""):
@@ -126,10 +163,9 @@ def purchase_list(ws):
 
 
 @pytest.mark.external
-def test_thk_workbook_formulas_equal_the_library(tmp_path):
+def test_thk_workbook_formulas_equal_the_library(books):
     c = case("thk_transfer")
-    path = export_case(c, tmp_path / "thk.xlsx")
-    wb = load_workbook(recalc(tmp_path, path)[0], data_only=True)
+    wb = load_workbook(books.libreoffice("thk_transfer"), data_only=True)
     assert compare(wb, reports_of(axes_of(c))) >= 40
     # THK's published chain (THK General Catalog, Ball Screw, selection example "High-speed
     # Transfer Equipment"): 15,500 N buckling, 225 N equivalent load
@@ -139,10 +175,9 @@ def test_thk_workbook_formulas_equal_the_library(tmp_path):
 
 @pytest.mark.parametrize("name", ["article_acme", "vertical_axis", "teaching"])
 @pytest.mark.external
-def test_other_cases_equal_the_library(tmp_path, name):
+def test_other_cases_equal_the_library(books, name):
     c = case(name)
-    path = export_case(c, tmp_path / f"{name}.xlsx")
-    wb = load_workbook(recalc(tmp_path, path)[0], data_only=True)
+    wb = load_workbook(books.libreoffice(name), data_only=True)
     assert compare(wb, reports_of(axes_of(c))) > 20
 
 
@@ -215,10 +250,9 @@ def test_numeric_inputs_carry_their_schema_limits(tmp_path):
 
 
 @pytest.mark.external
-def test_machine_workbook_names_and_formulas(tmp_path):
+def test_machine_workbook_names_and_formulas(books):
     c = case("machine_xyz")
-    path = export_case(c, tmp_path / "xyz.xlsx")
-    wb = load_workbook(path)
+    wb = load_workbook(books.path("machine_xyz"))
     for ax in "XYZ":
         for sheet in ("Inputs", "Calculation", "Checks"):
             assert f"{ax} {sheet}" in wb.sheetnames
@@ -226,7 +260,7 @@ def test_machine_workbook_names_and_formulas(tmp_path):
         assert f"{ax}_screw_lead" in wb.defined_names
     assert "peak_force" not in wb.defined_names
     assert purchase_list(wb["Purchasing"])["axis"] == ["axis X", "axis Y", "axis Z"]
-    rec = load_workbook(recalc(tmp_path, path)[0], data_only=True)
+    rec = load_workbook(books.libreoffice("machine_xyz"), data_only=True)
     compare(rec, reports_of(axes_of(c)), prefix=lambda n: f"{n}_")
     bought = purchase_list(rec["Purchasing"])
     assert bought["designation"] == [a.screw.designation for a in c.axes.values()]
@@ -600,16 +634,14 @@ def test_read_case_keeps_cycles_per_hour(tmp_path):
 @pytest.mark.external
 @pytest.mark.parametrize("name", ["thk_transfer", "article_acme", "vertical_axis", "teaching",
                                   "machine_xyz"])
-@pytest.mark.external
-def test_gnumeric_and_libreoffice_agree_with_the_library(tmp_path, name):
+def test_gnumeric_and_libreoffice_agree_with_the_library(books, name):
     """A second opinion on every number: both spreadsheet engines recalculate the exported book
     and each equals the library on every named quantity, margin, governing check and verdict,
     with exactly one row marked governing."""
     c = case(name)
-    path = export_case(c, tmp_path / f"{name}.xlsx")
     reports = reports_of(axes_of(c))
     prefix = (lambda n: f"{n}_") if c.machine else (lambda n: "")
-    for book in (recalc(tmp_path, path)[0], recalc_gnumeric(tmp_path, path)):
+    for book in (books.libreoffice(name), books.gnumeric(name)):
         wb = load_workbook(book, data_only=True)
         assert compare(wb, reports, prefix) > 20, book
         for axis_name, rep in reports.items():
@@ -889,7 +921,6 @@ def test_a_tampered_workbook_is_refused_naming_the_cell_never_read_differently(t
 
 
 # ---------------------------------------------------------------------------------- stored values
-ALL_CASES = ["thk_transfer", "article_acme", "vertical_axis", "teaching", "machine_xyz"]
 
 
 def formula_cells(path):
@@ -949,14 +980,13 @@ def test_every_formula_stores_the_librarys_value(tmp_path, name):
 
 @pytest.mark.external
 @pytest.mark.parametrize("name", ALL_CASES)
-def test_stored_values_equal_the_libreoffice_recalculation(tmp_path, name):
+def test_stored_values_equal_the_libreoffice_recalculation(books, name):
     """Every stored value (numbers to 1e-9, texts exactly) is what LibreOffice computes from
     the formula beside it: the stored values and the live formulas tell one story."""
-    c = case(name)
-    path = export_case(c, tmp_path / f"{name}.xlsx")
+    path = books.path(name)
     cells = formula_cells(path)
     mine = load_workbook(path, data_only=True)
-    theirs = load_workbook(recalc(tmp_path, path)[0], data_only=True)
+    theirs = load_workbook(books.libreoffice(name), data_only=True)
     wrong = [(sheet, ref, mine[sheet][ref].value, theirs[sheet][ref].value)
              for sheet, ref in cells
              if not same(mine[sheet][ref].value, theirs[sheet][ref].value)]

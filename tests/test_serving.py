@@ -11,19 +11,16 @@ The browser tests need Chromium (``apt-get install -y chromium``); skipped where
 failed under CI.
 """
 
-import importlib.util
 import json
 import re
 from pathlib import Path
 
 import pytest
 
-from conftest import needs_program
+from conftest import load_script, needs_program
 
 ROOT = Path(__file__).resolve().parents[1]
-_spec = importlib.util.spec_from_file_location("serve", ROOT / "benchmarks" / "serve.py")
-serve = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(serve)
+serve = load_script("benchmarks/serve.py")
 
 CULL, INTERVAL = 15, 2          # seconds; make app uses 300 s and 60 s (voila.json)
 N = 6                           # page loads that are dropped without closing
@@ -51,15 +48,6 @@ def server(tmp_path_factory):
                        tmp=tmp_path_factory.mktemp("serve"))
     yield srv
     srv.stop()
-
-
-@pytest.fixture(scope="module")
-def browser(server):
-    from playwright.sync_api import sync_playwright
-    with sync_playwright() as p:
-        b = serve.launch(p)
-        yield b
-        b.close()
 
 
 def _started(server):
