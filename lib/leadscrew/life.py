@@ -296,8 +296,7 @@ def rating_on_revolution_basis(rating, lead, basis=ISO_RATING_BASIS):
     revolution basis gives (C_rev/F)^3 · 10^6 revolutions. The two lives are one life, so
 
     .. math::
-        C_{rev} = C_b \left(rac{s_b}{l}
-ight)^{1/3}
+        C_{rev} = C_b \left(\frac{s_b}{l}\right)^{1/3}
 
     The factor is 1 on the revolution basis (s_b = l). A 0.250-in lead screw rated on the
     inch basis gives 4× the revolutions (1 in / 0.25 in): its rating is 4^(1/3) = 1.587×
@@ -382,9 +381,8 @@ def preloaded_load(forces, preload):
     r"""Effective axial load of each phase on a preloaded ball nut [N], signed as the force.
 
     .. math::
-        F_b = egin{cases} \left(1 + \dfrac{|F|}{2^{3/2} F_{pr}}
-ight)^{3/2} F_{pr}
-        & |F| < 2^{3/2} F_{pr} \ |F| & |F| \ge 2^{3/2} F_{pr} \end{cases}
+        F_b = \begin{cases} \left(1 + \dfrac{|F|}{2^{3/2} F_{pr}}\right)^{3/2} F_{pr}
+        & |F| < 2^{3/2} F_{pr} \\ |F| & |F| \ge 2^{3/2} F_{pr} \end{cases}
 
     Two nut halves (or the two ball tracks of an offset-lead nut) pressed against each other
     with the preload F_pr each carry F_pr with no external load. An external load F adds to
@@ -433,8 +431,7 @@ def equivalent_load_preloaded(forces, distances, preload, method="per-direction"
     phases' effective loads :func:`preloaded_load`.
 
     .. math::
-        F_m = \left(rac{\sum |F_{b,i}|^3 \, \ell_i}{\sum \ell_i}
-ight)^{1/3}
+        F_m = \left(\frac{\sum |F_{b,i}|^3 \, \ell_i}{\sum \ell_i}\right)^{1/3}
 
     With no preload it is :func:`equivalent_load` itself. The methods are those of
     :data:`EQUIVALENT_LOAD_METHODS`.

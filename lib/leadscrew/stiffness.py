@@ -206,9 +206,9 @@ def minimum_shaft_stiffness(root_diameter, far, supports="fixed-supported", span
     r"""Least axial stiffness of the screw shaft over the nut travel [N/m].
 
     .. math::
-        k_{min} = rac{A E}{x_{far}} \quad	ext{(one end fixed)}, \qquad
-        k_{min} = rac{4 A E}{L} \quad	ext{(fixed-fixed, mid-span within the travel)},
-        \qquad A = rac{\pi d_r^2}{4}
+        k_{min} = \frac{A E}{x_{far}} \quad\text{(one end fixed)}, \qquad
+        k_{min} = \frac{4 A E}{L} \quad\text{(fixed-fixed, mid-span within the travel)},
+        \qquad A = \frac{\pi d_r^2}{4}
 
     Parameters
     ----------
@@ -275,7 +275,7 @@ def screw_spring_mass(root_diameter, length, density=None):
 def natural_frequency(stiffness, mass, spring_mass=0.0):
     r"""First axial natural frequency of the moving mass on the axial stiffness [Hz].
 
-    .. math:: f_n = rac{1}{2\pi}\sqrt{rac{k}{m + m_s/3}}
+    .. math:: f_n = \frac{1}{2\pi}\sqrt{\frac{k}{m + m_s/3}}
 
     Rayleigh's energy method: a spring (here the shaft) whose velocity grows linearly from the
     fixed end to the mass moves with a third of its own mass. For a steel rod fixed at one end
