@@ -62,8 +62,6 @@ WITHOUT_TESTS_YET = {
     "leadscrew.motion",
     "leadscrew.quantities",
     "leadscrew.schema",
-    "leadscrew.supports",
-    "leadscrew.threads",
     "leadscrew.views.accuracy",
     "leadscrew.views.backlash",
     "leadscrew.views.base",
