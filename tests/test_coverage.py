@@ -55,7 +55,6 @@ WITHOUT_TESTS_YET = {
     "leadscrew.excel.readback",
     "leadscrew.excel.store",
     "leadscrew.excel.write",
-    "leadscrew.quantities",
     "leadscrew.schema",
     "leadscrew.views.accuracy",
     "leadscrew.views.backlash",
