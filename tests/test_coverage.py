@@ -39,7 +39,6 @@ EXEMPT = {
 #: its file); they are tested elsewhere meanwhile (test_export.py, test_views.py, ...)
 WITHOUT_TESTS_YET = {
     "leadscrew.case_writer",
-    "leadscrew.catalogue",
     "leadscrew.cells",
     "leadscrew.evaluations",
     "leadscrew.excel.book",
