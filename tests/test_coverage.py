@@ -54,7 +54,6 @@ WITHOUT_TESTS_YET = {
     "leadscrew.excel.readback",
     "leadscrew.excel.store",
     "leadscrew.excel.write",
-    "leadscrew.schema",
     "leadscrew.views.accuracy",
     "leadscrew.views.backlash",
     "leadscrew.views.base",
