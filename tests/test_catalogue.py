@@ -56,7 +56,10 @@ def test_what_a_hiwin_row_does_not_list_is_taken_and_said(entries):
 def test_accuracy_classes_are_iso_3408_grades(entries):
     """HIWIN 'T7' is ISO 3408 class 7; 'T5/T7' offers both and the better T5 is taken; THK's
     example gives none."""
-    grade = lambda d: (entries[d].spec["accuracy_grade"], entries[d].spec["accuracy_standard"])  # noqa
+    def grade(designation):
+        spec = entries[designation].spec
+        return spec["accuracy_grade"], spec["accuracy_standard"]
+
     assert grade("HIWIN R16-20K2-FSCDIN") == ("7", "ISO 3408")
     assert grade("HIWIN R16-05T3-DEB") == ("T5", "ISO 3408")
     assert grade("THK WTF2040-2") == (None, None)

@@ -104,7 +104,8 @@ def test_every_module_has_a_test_file_of_its_own():
     """A module (and a subpackage's module) of leadscrew without tests/test_<module>.py fails
     here, so the next new module is not forgotten; exemptions are listed in EXEMPT."""
     missing = [f"{name}: tests/{expected_test_file(name)}" for name in package_modules()
-               if name not in EXEMPT | WITHOUT_TESTS_YET and not (TESTS / expected_test_file(name)).is_file()]
+               if name not in EXEMPT | WITHOUT_TESTS_YET
+               and not (TESTS / expected_test_file(name)).is_file()]
     assert missing == []
 
 
@@ -112,7 +113,8 @@ def test_every_exemption_is_a_module_without_a_test_file():
     """EXEMPT stays true: each name is a module of the package, and none has gained a file."""
     names = set(package_modules())
     assert EXEMPT | WITHOUT_TESTS_YET <= names and not EXEMPT & WITHOUT_TESTS_YET
-    assert [n for n in EXEMPT | WITHOUT_TESTS_YET if (TESTS / expected_test_file(n)).is_file()] == []
+    assert [n for n in EXEMPT | WITHOUT_TESTS_YET
+            if (TESTS / expected_test_file(n)).is_file()] == []
 
 
 # --- every declared check is evaluated by an example case -------------------------------------
