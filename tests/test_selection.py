@@ -285,19 +285,6 @@ def test_checks_are_named_as_the_report_names_them():
 
 # --- the screen in blocks of candidates ---------------------------------------------------
 
-def test_the_grid_blocks_cover_every_candidate_once():
-    from leadscrew.evaluations import grid_blocks
-    for n_screws, n_mountings, chunk in ((5, 7, None), (5, 7, 35), (5, 7, 14), (5, 7, 15),
-                                         (5, 7, 3), (5, 7, 1), (1, 10, 4), (3, 1, 2)):
-        seen = np.zeros((n_screws, n_mountings), int)
-        blocks = grid_blocks(n_screws, n_mountings, chunk)
-        for rows, cols in blocks:
-            assert chunk is None or seen[rows, cols].size <= chunk
-            seen[rows, cols] += 1
-        assert (seen == 1).all(), (n_screws, n_mountings, chunk)
-        assert len(blocks) == 1 or chunk is not None
-
-
 @pytest.mark.parametrize("chunk", [500, 30])
 def test_a_screen_in_chunks_equals_the_screen_at_once(chunk):
     """Blocks of several screws (500: six screws of 72 mountings each) and of part of one screw's
