@@ -55,7 +55,6 @@ WITHOUT_TESTS_YET = {
     "leadscrew.views.base",
     "leadscrew.views.controls",
     "leadscrew.views.defaults",
-    "leadscrew.views.downloads",
     "leadscrew.views.letter",
     "leadscrew.views.resolution",
     "leadscrew.views.schematic",
