@@ -60,7 +60,6 @@ WITHOUT_TESTS_YET = {
     "leadscrew.views.schematic",
     "leadscrew.views.sizing",
     "leadscrew.views.speed",
-    "leadscrew.views.tables",
     "leadscrew.views.thrust",
 }
 
