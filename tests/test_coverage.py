@@ -48,7 +48,6 @@ WITHOUT_TESTS_YET = {
     "leadscrew.excel.printing",
     "leadscrew.excel.purchasing",
     "leadscrew.excel.readback",
-    "leadscrew.excel.store",
     "leadscrew.excel.write",
     "leadscrew.views.accuracy",
     "leadscrew.views.backlash",
