@@ -52,7 +52,6 @@ WITHOUT_TESTS_YET = {
     "leadscrew.views.backlash",
     "leadscrew.views.base",
     "leadscrew.views.controls",
-    "leadscrew.views.defaults",
     "leadscrew.views.letter",
     "leadscrew.views.resolution",
     "leadscrew.views.schematic",
