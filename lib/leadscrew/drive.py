@@ -26,13 +26,12 @@ from .data import material
 from .errors import InputError
 from .formula import absolute, formula, largest, maximum, peak_abs, pi, sumproduct, where
 from .motion import time_rms
+# the drive-torque models are the input schema's vocabulary
+from .schema import TORQUE_MODELS
 from .thrust import torque
 
 __all__ = ["load_inertia", "screw_inertia", "Motor", "DriveResult", "drive_torques",
            "TORQUE_MODELS"]
-
-#: the drive-torque models: power flow with both efficiencies, or THK's catalogue procedure
-TORQUE_MODELS = ("physical", "catalogue")
 
 
 @formula

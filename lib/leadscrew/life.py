@@ -10,20 +10,15 @@ from .backlash import lost
 from .data import table
 from .errors import InputError, UnknownNameError
 from .formula import absolute, formula, maximum, pi, range_abs, sumproduct, total, where
-from .units import inch
+# the equivalent-load methods and the rating bases (each basis's travel and its sources) are
+# the input schema's vocabulary
+from .schema import EQUIVALENT_LOAD_METHODS, RATING_BASES
 
 __all__ = ["EQUIVALENT_LOAD_METHODS", "equivalent_load", "life_revolutions", "life_hours",
            "life_distance", "required_dynamic_rating", "reliability_factor", "load_factors",
            "combined_life", "mean_speed", "RATING_BASES", "ISO_RATING_BASIS",
            "rating_basis_travel", "rating_on_revolution_basis", "rating_on_basis",
            "preloaded_load", "equivalent_load_preloaded"]
-
-EQUIVALENT_LOAD_METHODS = {
-    "per-direction": "THK: each direction of travel on its own, the phases loading the other "
-                     "direction counted as zero, each sum divided by the whole distance; the "
-                     "larger of the two is used",
-    "all-phase": "cube mean of |F| over every phase, weighted by distance",
-}
 
 
 @formula
@@ -238,17 +233,6 @@ def combined_life(life_one_way, life_other_way):
 
 # -- rating bases -------------------------------------------------------------------------
 
-#: The basis a catalogue states its dynamic rating on, by name: the travel the nut makes per
-#: unit of the basis's million [m], None for the revolution basis (one lead per revolution).
-#: ISO 3408-5 rates at 10^6 revolutions, and so do HIWIN (BS-08-2-EN-1704-K §3.7.1), THK
-#: (General Catalog p. A-704) and Nook's metric screws ("Ball Screw Technical Definitions").
-#: The inch catalogues (Thomson, Nook, Roton inch screws) rate at 10^6 inches of travel, as
-#: issue 10 states; no page of theirs saying so was found to cite here: check the
-#: catalogue's own statement when entering one of its ratings.
-RATING_BASES = {
-    "1e6 rev": None,
-    "1e6 in": 1.0 * inch,
-}
 #: The basis of every life formula here (ISO 3408-5: L = (Ca/Fm)^3 x 10^6 revolutions)
 ISO_RATING_BASIS = "1e6 rev"
 

@@ -14,14 +14,12 @@ from . import checks, schema
 from .errors import InputError, UnknownNameError
 from .formula import absolute, cos, formula, maximum, minimum, peak_abs, sin, sqrt, sumproduct, \
     total
+# orientation -> inclination of the outbound direction [deg]: the input schema's vocabulary
+from .schema import ORIENTATIONS
 from .units import g as GRAVITY
 
 __all__ = ["ORIENTATIONS", "PHASE_NAMES", "Axis", "MoveProfile", "Phase", "PhaseTable", "phases",
            "round_trip"]
-
-#: orientation -> inclination of the outbound direction above the horizontal [deg]
-ORIENTATIONS = {"horizontal": 0.0, "vertical-up": 90.0, "vertical-down": -90.0,
-                "inclined": None}
 
 
 @formula

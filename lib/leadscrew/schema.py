@@ -9,7 +9,12 @@ declaration
   construction: a bad value raises :class:`~leadscrew.errors.InputError` naming the field);
 * the case-file loader takes its sections, fields and units (:mod:`leadscrew.cases`);
 * the workbook writes its Inputs sheet, with data validation from the same limits
-  (:mod:`leadscrew.export`).
+  (:mod:`leadscrew.excel`).
+
+The fixed vocabularies of the choice fields (orientations, screw kinds, forms, end supports
+and their spellings, equivalent-load methods, rating bases, torque models) are written here,
+and the modules that compute with them import them from here; the lists a data table holds
+(materials, nut materials, preload methods, end-fixity conventions) are read from the table.
 
 Cross-field rules (a root diameter below the nominal diameter, a ramp that fits in the stroke)
 stay with the class that owns them.
@@ -27,10 +32,14 @@ import numbers
 import re
 from dataclasses import dataclass
 
+from .data import materials, table
 from .errors import InputError, UnknownNameError
+from .units import inch
 
 __all__ = ["Field", "FIELDS", "GROUPS", "fields_of", "field_of", "validate", "choices",
-           "MAX_LENGTH", "check_text"]
+           "MAX_LENGTH", "check_text", "ORIENTATIONS", "SCREW_KINDS", "FORMS",
+           "SUPPORT_CASES", "end_supports", "EQUIVALENT_LOAD_METHODS", "RATING_BASES",
+           "TORQUE_MODELS"]
 
 #: the longest length any input may have [m]: no lead screw or ball screw is made longer
 #: (catalogue ball screws end near 10-15 m); a longer value is a typing error
@@ -136,7 +145,6 @@ class Field:
                 raise InputError(where, value, self.allowed())
             return value
         if self.choices == "supports":              # any common spelling of a support case
-            from .supports import end_supports
             try:
                 end_supports(value)
             except InputError as err:
@@ -348,25 +356,87 @@ def validate(group, values):
         f.check(value)
 
 
+# --- the vocabularies of the choice fields ----------------------------------------------------
+
+#: orientation -> inclination of the outbound direction above the horizontal [deg]
+#: (:mod:`leadscrew.motion`)
+ORIENTATIONS = {"horizontal": 0.0, "vertical-up": 90.0, "vertical-down": -90.0,
+                "inclined": None}
+
+SCREW_KINDS = ("ball", "acme", "trapezoidal")
+#: 'article': the article's constants 14.03e6 psi and 4.76e6 rpm·in; 'euler': Euler's column
+#: and the beam formula from the material's modulus and density.
+FORMS = ("article", "euler")
+
+#: the four end-support cases (:mod:`leadscrew.supports`)
+SUPPORT_CASES = ("fixed-free", "supported-supported", "fixed-supported", "fixed-fixed")
+_END_ALIASES = {
+    "fixed": "fixed", "rigid": "fixed", "clamped": "fixed", "builtin": "fixed",
+    "supported": "supported", "simple": "supported", "simplysupported": "supported",
+    "pinned": "supported", "hinged": "supported",
+    "free": "free",
+}
+
+
+def end_supports(name):
+    """The canonical name of an end-support case, from any common spelling.
+
+    Accepts 'fixed-simple', 'pinned-pinned', 'Fixed – Free', 'supported/fixed' and the like; the
+    order of the two ends does not matter.
+
+    >>> end_supports("pinned/fixed")
+    'fixed-supported'
+    """
+    if isinstance(name, str):
+        text = name.strip().lower()
+        for multi in ("simply supported", "simply-supported", "built-in", "built in"):
+            text = text.replace(multi, multi.replace(" ", "").replace("-", ""))
+        parts = re.split(r"\s*[-–—/_ ]+\s*", text)
+        ends = [_END_ALIASES.get(p) for p in parts if p]
+        if len(ends) == 2 and None not in ends:
+            canon = "-".join(sorted(ends, key=("fixed", "supported", "free").index))
+            if canon in SUPPORT_CASES:
+                return canon
+    raise UnknownNameError("supports", name, SUPPORT_CASES)
+
+
+#: the equivalent-load methods of a duty cycle (:mod:`leadscrew.life`)
+EQUIVALENT_LOAD_METHODS = {
+    "per-direction": "THK: each direction of travel on its own, the phases loading the other "
+                     "direction counted as zero, each sum divided by the whole distance; the "
+                     "larger of the two is used",
+    "all-phase": "cube mean of |F| over every phase, weighted by distance",
+}
+
+#: The basis a catalogue states its dynamic rating on, by name: the travel the nut makes per
+#: unit of the basis's million [m], None for the revolution basis (one lead per revolution).
+#: ISO 3408-5 rates at 10^6 revolutions, and so do HIWIN (BS-08-2-EN-1704-K §3.7.1), THK
+#: (General Catalog p. A-704) and Nook's metric screws ("Ball Screw Technical Definitions").
+#: The inch catalogues (Thomson, Nook, Roton inch screws) rate at 10^6 inches of travel, as
+#: issue 10 states; no page of theirs saying so was found to cite here: check the
+#: catalogue's own statement when entering one of its ratings.
+RATING_BASES = {
+    "1e6 rev": None,
+    "1e6 in": 1.0 * inch,
+}
+
+#: the drive-torque models: power flow with both efficiencies, or THK's catalogue procedure
+#: (:mod:`leadscrew.drive`)
+TORQUE_MODELS = ("physical", "catalogue")
+
+
 def choices(name):
-    """The allowed values of the choice list ``name`` (read when asked, from the module that
-    owns each list)."""
-    from .backlash import preload_methods
-    from .data import materials
-    from .drive import TORQUE_MODELS
-    from .life import EQUIVALENT_LOAD_METHODS, RATING_BASES
-    from .motion import ORIENTATIONS
-    from .sizing import FORMS, SCREW_KINDS
-    from .supports import SUPPORT_CASES, conventions
-    from .thrust import nut_materials
+    """The allowed values of the choice list ``name``: a vocabulary of this module, or the
+    names a data table holds (read when asked)."""
     lists = {
         "orientations": lambda: tuple(ORIENTATIONS),
         "screw_kinds": lambda: SCREW_KINDS,
-        "preload_methods": lambda: tuple(preload_methods()),
+        "preload_methods": lambda: tuple(r["method"] for r in table("preload_methods")),
         "materials": lambda: tuple(materials()),
-        "nut_materials": lambda: tuple(nut_materials()),
+        "nut_materials": lambda: tuple(r["material"] for r in table("nut_materials")),
         "supports": lambda: SUPPORT_CASES,
-        "conventions": lambda: tuple(conventions()),
+        "conventions": lambda: tuple(dict.fromkeys(r["convention"]
+                                                   for r in table("end_fixity"))),
         "forms": lambda: FORMS,
         "load_methods": lambda: tuple(EQUIVALENT_LOAD_METHODS),
         "rating_bases": lambda: tuple(RATING_BASES),

@@ -20,6 +20,8 @@ from .errors import InputError
 from .formula import formula
 from .life import reliability_factor
 from .margins import governing_index, margin, passes
+# the screw kinds and the forms are the input schema's vocabulary
+from .schema import FORMS, SCREW_KINDS
 from .evaluations import Report
 from .model import CHECK_DECLARATIONS, declare
 from .motion import Axis, MoveProfile, phases
@@ -32,11 +34,6 @@ from .units import SI, unit_system
 
 __all__ = ["SCREW_KINDS", "FORMS", "Screw", "Installation", "Requirements", "Check",
            "Quantity", "Design", "SizingReport", "size_axis"]
-
-SCREW_KINDS = ("ball", "acme", "trapezoidal")
-#: 'article': the article's constants 14.03e6 psi and 4.76e6 rpm·in; 'euler': Euler's column
-#: and the beam formula from the material's modulus and density.
-FORMS = ("article", "euler")
 
 
 @formula

@@ -24,44 +24,19 @@ comparable with a source when computed with that source's convention.
 """
 
 import functools
-import re
 
 from . import checks
 from .data import table
-from .errors import InputError, UnknownNameError
+from .errors import InputError
 from .formula import both, formula, where
+# the support cases and their spellings are the input schema's vocabulary
+from .schema import SUPPORT_CASES, end_supports
 
 __all__ = ["SUPPORT_CASES", "DEFAULT_CONVENTION", "end_supports", "conventions",
            "end_fixity_factor", "convention_table", "convention_used"]
 
-SUPPORT_CASES = ("fixed-free", "supported-supported", "fixed-supported", "fixed-fixed")
 DEFAULT_CONVENTION = "article"
 _KINDS = {"buckling": "buckling_factor", "critical_speed": "speed_factor"}
-_END_ALIASES = {
-    "fixed": "fixed", "rigid": "fixed", "clamped": "fixed", "builtin": "fixed",
-    "supported": "supported", "simple": "supported", "simplysupported": "supported",
-    "pinned": "supported", "hinged": "supported",
-    "free": "free",
-}
-
-
-def end_supports(name):
-    """The canonical name of an end-support case, from any common spelling.
-
-    Accepts 'fixed-simple', 'pinned-pinned', 'Fixed – Free', 'supported/fixed' and the like; the
-    order of the two ends does not matter.
-    """
-    if isinstance(name, str):
-        text = name.strip().lower()
-        for multi in ("simply supported", "simply-supported", "built-in", "built in"):
-            text = text.replace(multi, multi.replace(" ", "").replace("-", ""))
-        parts = re.split(r"\s*[-–—/_ ]+\s*", text)
-        ends = [_END_ALIASES.get(p) for p in parts if p]
-        if len(ends) == 2 and None not in ends:
-            canon = "-".join(sorted(ends, key=("fixed", "supported", "free").index))
-            if canon in SUPPORT_CASES:
-                return canon
-    raise UnknownNameError("supports", name, SUPPORT_CASES)
 
 
 @functools.lru_cache(maxsize=None)
