@@ -55,8 +55,10 @@ from . import checks, schema
 from .data import data_dir
 from .drive import Motor
 from .errors import InputError, Shown
+from .inputs import Installation, Requirements, Screw
 from .motion import PHASE_NAMES, Axis, MoveProfile
-from .sizing import SCREW_KINDS, Design, Installation, Requirements, Screw
+from .schema import SCREW_KINDS
+from .sizing import Design
 from .supports import SUPPORT_CASES, end_supports
 from .speed import DN_LIMIT
 # the unit parser and the catalogues live in their own modules; a case file's names for them

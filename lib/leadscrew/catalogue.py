@@ -13,8 +13,8 @@ from dataclasses import dataclass
 from . import units as U
 from .data import table
 from .errors import InputError
+from .inputs import Screw
 from .life import RATING_BASES
-from .sizing import Screw
 from .thrust import nut_materials
 
 __all__ = ["THREAD_FRICTION", "CatalogueEntry", "catalogue", "catalogue_screws",

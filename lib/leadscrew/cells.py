@@ -26,7 +26,7 @@ from .model import DERIVED
 from .supports import end_fixity_factor
 from .threads import (ACME_HALF_ANGLE, BALL_FRICTION, TRAPEZOIDAL_HALF_ANGLE, back_from_forward,
                       ball_backward, ball_forward, thread_backward, thread_efficiency_kernel)
-from .sizing import thread_mean_diameter
+from .inputs import thread_mean_diameter
 from .errors import InputError
 from .life import reliability_factor
 

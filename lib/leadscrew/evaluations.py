@@ -15,6 +15,7 @@ from .errors import InputError
 from .life import reliability_factor
 from .margins import margin
 from .model import DERIVED, ORDER, SENSE
+from .results import Quantity
 from .supports import end_fixity_factor
 
 __all__ = ["Evaluation", "Report", "Candidates", "CandidateValues", "grid_blocks"]
@@ -156,7 +157,6 @@ class Report(Evaluation):
 
     # results
     def quantity(self, key, kind, text, value):
-        from .sizing import Quantity
         value = value if isinstance(value, str) else float(value)
         self.quantities[key] = Quantity(value, kind, text)
         return value

@@ -43,9 +43,9 @@ import numpy as np
 from .catalogue import catalogue
 from .errors import InputError
 from .evaluations import Candidates, CandidateValues, grid_blocks
+from .inputs import Installation
 from .model import CHECK_DECLARATIONS, declare
 from .motion import phases
-from .sizing import Installation
 from .supports import end_fixity_factor, end_supports
 from .units import unit_system
 

@@ -23,7 +23,7 @@ from ..errors import InputError
 from ..formula import Expr
 from ..life import EQUIVALENT_LOAD_METHODS
 from ..motion import ORIENTATIONS
-from ..sizing import FORMS, SCREW_KINDS
+from ..schema import FORMS, SCREW_KINDS
 from ..supports import SUPPORT_CASES, convention_table, conventions
 from ..thrust import nut_materials
 from ..units import UNIT_SYSTEMS, unit_system

@@ -132,7 +132,7 @@ class AxisSheets:
         from ..drive import total_inertia
         from ..life import reliability_factor
         from ..model import axis_weight
-        from ..sizing import thread_mean_diameter
+        from ..inputs import thread_mean_diameter
         from ..speed import ARTICLE_SPEED_CONSTANT, beam_constant
         from ..supports import end_fixity_factor
         from ..thrust import ARTICLE_BUCKLING_CONSTANT, euler_constant

@@ -14,9 +14,10 @@ from openpyxl import load_workbook
 
 from ..drive import Motor
 from ..errors import InputError
+from ..inputs import Installation, Requirements, Screw
 from ..motion import PHASE_NAMES, Axis, MoveProfile
 from ..schema import field_of as schema_field
-from ..sizing import Design, Installation, Requirements, Screw
+from ..sizing import Design
 from ..units import deg, unit_system
 from .book import EXTRA_KINDS
 from .inputs import GROUP_PREFIX, INPUTS, snap

@@ -12,8 +12,9 @@ from openpyxl.styles import Font
 from ..case_writer import section_dict
 from ..errors import InputError
 from ..files import write_into_place
+from ..inputs import Requirements
 from ..schema import check_text
-from ..sizing import Design, Requirements
+from ..sizing import Design
 from ..units import unit_system
 from .book import Book, cell_ref, put_text, write_meta
 from .calculation import AxisSheets

@@ -4,8 +4,8 @@ import numpy as np
 
 from .. import accuracy
 from ..errors import InputError
+from ..inputs import Installation, Requirements
 from ..motion import Axis
-from ..sizing import Installation, Requirements
 from ..units import N, mm, um
 from .base import SectionView
 from .controls import ChoiceControl, NumberControl, length_control

@@ -3,8 +3,8 @@
 import numpy as np
 
 from .. import backlash, stiffness
+from ..inputs import Installation, Requirements
 from ..motion import Axis
-from ..sizing import Installation, Requirements
 from ..units import N, inch, mm, um
 from .base import SectionView
 from .controls import ChoiceControl, NumberControl, length_control

@@ -8,8 +8,8 @@ import numpy as np
 
 from .. import supports
 from ..cases import THREAD_FRICTION, catalogue_screw
+from ..inputs import Requirements, Screw
 from ..motion import MoveProfile
-from ..sizing import Requirements, Screw
 from ..units import inch, mm
 from .controls import ChoiceControl, length_control
 from .schematic import SUPPORT_LABELS

@@ -4,8 +4,8 @@ import numpy as np
 
 from .. import speed, thrust
 from ..data import materials
+from ..inputs import Installation, Requirements
 from ..motion import Axis
-from ..sizing import Installation, Requirements
 from ..units import inch, lbf
 from .base import SectionView
 from .controls import ChoiceControl, NumberControl

@@ -4,8 +4,8 @@ import numpy as np
 
 from .. import resolution
 from ..drive import Motor
+from ..inputs import Installation, Requirements
 from ..motion import Axis
-from ..sizing import Installation, Requirements
 from ..units import deg, in_s, inch, lbf, lbf_in, rpm
 from .base import SectionView
 from .controls import ChoiceControl, NumberControl

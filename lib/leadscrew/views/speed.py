@@ -1,8 +1,8 @@
 """Lesson 02, speed: screw speed, critical speed and the 80 % rule, the ball-nut DN limit."""
 
 from .. import speed, supports
+from ..inputs import Installation, Requirements
 from ..motion import Axis
-from ..sizing import Installation, Requirements
 from ..units import in_s, inch
 from .base import SectionView
 from .controls import ChoiceControl, NumberControl, length_control

@@ -3,8 +3,8 @@ drive torque."""
 
 from .. import nuts, supports, thrust
 from ..drive import Motor
+from ..inputs import Installation, Requirements
 from ..motion import Axis
-from ..sizing import Installation, Requirements
 from ..units import inch, lbf, lbf_in
 from .base import SectionView
 from .controls import ChoiceControl, NumberControl, length_control
