@@ -2,9 +2,9 @@
 
 import pytest
 
+from leadscrew.case_writer import case_to_dict, dump_case, dumps_case
 from leadscrew.cases import (CaseError, catalogue, catalogue_screw, catalogue_screws,
-                             dump_case, dumps_case, example_cases, load_case, loads_case,
-                             parse_quantity, case_to_dict)
+                             example_cases, load_case, loads_case, parse_quantity)
 from leadscrew.data import data_dir
 from leadscrew.errors import InputError
 from leadscrew.units import inch, lbf, lbf_in, rpm

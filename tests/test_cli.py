@@ -326,7 +326,8 @@ def test_case_file_save_on_a_full_disk_leaves_no_partial_file(tmp_path, monkeypa
 def test_a_killed_case_file_save_is_cleaned_up_on_the_next_one(tmp_path):
     """A temporary case file whose writer is gone (a killed import) is removed by the next
     save into that folder; one of a live writer stays."""
-    from leadscrew.cases import dump_case, load_case
+    from leadscrew.case_writer import dump_case
+    from leadscrew.cases import load_case
     dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
                           capture_output=True, text=True).stdout.strip()
     stale = tmp_path / f".leadscrew-{dead}-abc.toml"

@@ -14,7 +14,8 @@ import pytest
 from openpyxl import load_workbook
 
 from conftest import needs_program
-from leadscrew.cases import dump_case, load_case, loads_case
+from leadscrew.case_writer import dump_case
+from leadscrew.cases import load_case, loads_case
 from leadscrew.data import data_dir
 from leadscrew.errors import InputError
 from leadscrew.export import (export_axes, export_case, read_case,
@@ -1157,7 +1158,7 @@ def test_read_back_gives_clean_numbers_and_keeps_defaults(tmp_path, name):
     its default stays the default (not written out as if changed); name, revision, notes and
     quantity kept."""
     import re
-    from leadscrew.cases import dumps_case
+    from leadscrew.case_writer import dumps_case
     c = case(name)
     back = read_case(export_case(c, tmp_path / f"{name}.xlsx"))
     text = dumps_case(back)
@@ -1244,7 +1245,7 @@ def test_reading_a_workbook_back_keeps_the_case_files_comments_and_defaults(tmp_
     """The export keeps the case file's text (hidden Tables sheet); a workbook read back and
     written as a case file is that file with the edited values on their lines: its comments
     and [defaults] stay, an unedited workbook gives the file byte for byte."""
-    from leadscrew.cases import dumps_case
+    from leadscrew.case_writer import dumps_case
     for name in ("thk_transfer", "machine_xyz"):
         c = case(name)
         path = export_case(c, tmp_path / f"{name}.xlsx")

@@ -19,7 +19,8 @@ from pathlib import Path
 import pytest
 
 from leadscrew import review, views
-from leadscrew.cases import dumps_case, load_case, loads_case
+from leadscrew.case_writer import dumps_case
+from leadscrew.cases import load_case, loads_case
 from leadscrew.sizing import size_axis
 from leadscrew.units import inch, mm, unit_system
 

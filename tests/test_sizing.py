@@ -265,7 +265,8 @@ def test_axial_load_on_whirl_must_be_a_bool():
 
 
 def test_case_file_axial_load_on_whirl():
-    from leadscrew.cases import CaseError, dumps_case, loads_case
+    from leadscrew.case_writer import dumps_case
+    from leadscrew.cases import CaseError, loads_case
     from leadscrew.data import data_dir
     text = (data_dir() / "cases" / "thk_transfer.toml").read_text()
     on = loads_case(text.replace('form = "euler"', 'form = "euler"\naxial_load_on_whirl = true'))

@@ -68,9 +68,8 @@ from .quantities import (UNITS, CaseError, format_quantity, parse_quantity,  # n
                          plain_number)
 
 __all__ = ["CaseError", "UNITS", "parse_quantity", "Selection", "AxisCase", "Case",
-           "load_case", "loads_case", "case_to_dict", "dump_case", "dumps_case",
-           "CatalogueEntry", "catalogue", "catalogue_screws", "catalogue_screw", "example_cases",
-           "THREAD_FRICTION"]
+           "load_case", "loads_case", "CatalogueEntry", "catalogue", "catalogue_screws",
+           "catalogue_screw", "example_cases", "THREAD_FRICTION"]
 
 
 # --- the schema -------------------------------------------------------------------------------
@@ -224,8 +223,9 @@ class Case:
     notes: str = ""
     machine: bool = False
     source: str = None
-    #: the case-file text it was loaded from (None: built in Python): :func:`dumps_case`
-    #: writes a changed case into this text, its comments and [defaults] kept
+    #: the case-file text it was loaded from (None: built in Python):
+    #: :func:`leadscrew.case_writer.dumps_case` writes a changed case into this text, its
+    #: comments and [defaults] kept
     text: str = field(default=None, compare=False, repr=False)
 
     def axis(self, axis_name=None):
@@ -615,15 +615,3 @@ def load_case(path):
 def example_cases():
     """Paths of the example case files in ``data/cases``."""
     return tuple(sorted((data_dir() / "cases").glob("*.toml")))
-
-
-# --- writing: leadscrew.case_writer (the names stay importable from here) ---------------------
-
-_WRITER_NAMES = ("case_to_dict", "dump_case", "dumps_case", "section_dict", "ALWAYS_WRITTEN")
-
-
-def __getattr__(name):
-    if name in _WRITER_NAMES:
-        from . import case_writer
-        return getattr(case_writer, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -333,7 +333,7 @@ def write_meta(book, meta):
     book.name("case_meta", cell_ref("Tables", "A", r + 1, "B", r + len(META_KEYS)))
     book.meta_refs = {key: cell_ref("Tables", "B", r + 1 + k) for k, key in enumerate(META_KEYS)}
     # the case file's own text, so that a case read back keeps its comments and [defaults]
-    # (leadscrew.cases.dumps_case); a cell holds at most 32,767 characters
+    # (leadscrew.case_writer.dumps_case); a cell holds at most 32,767 characters
     text = meta.get("text")
     if text and len(text) <= CASE_TEXT_CELL * CASE_TEXT_CELLS \
             and not ILLEGAL_CHARACTERS_RE.search(text):

@@ -210,7 +210,7 @@ def _meta_of(wb):
 
 def read_case(path):
     """An edited workbook as a :class:`leadscrew.cases.Case`, ready for
-    :func:`leadscrew.cases.dump_case`.
+    :func:`leadscrew.case_writer.dump_case`.
 
     The axes' inputs come from the Inputs sheets (see :func:`read_inputs`); name, revision,
     date, quantity, notes and whether it is a machine from the case block of the Tables sheet;

@@ -7,7 +7,7 @@ from dataclasses import replace
 import numpy as np
 
 from .. import supports
-from ..cases import THREAD_FRICTION, catalogue_screw
+from ..catalogue import THREAD_FRICTION, catalogue_screw
 from ..inputs import Requirements, Screw
 from ..motion import MoveProfile
 from ..units import inch, mm
