@@ -244,7 +244,7 @@ import os  # noqa: E402
 import pathlib  # noqa: E402
 import zipfile  # noqa: E402
 
-from leadscrew.__main__ import main  # noqa: E402
+from leadscrew.cli import main  # noqa: E402
 
 
 def _disk_fills_after_the_first_part(monkeypatch):
@@ -336,3 +336,17 @@ def test_a_killed_case_file_save_is_cleaned_up_on_the_next_one(tmp_path):
     live.write_text("")
     dump_case(load_case(CASES / "teaching.toml"), tmp_path / "t.toml")
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted([live.name, "t.toml"])
+
+
+def test_the_script_and_python_m_both_run_cli_main():
+    """``python -m leadscrew`` (``__main__``) and the ``leadscrew`` script of pyproject.toml
+    both run :func:`leadscrew.cli.main`, where the command line is."""
+    import tomllib
+    from pathlib import Path
+
+    import leadscrew.__main__
+    import leadscrew.cli
+    pyproject = Path(__file__).resolve().parents[1] / "pyproject.toml"
+    scripts = tomllib.loads(pyproject.read_text(encoding="utf-8"))["project"]["scripts"]
+    assert scripts == {"leadscrew": "leadscrew.cli:main"}
+    assert leadscrew.__main__.main is leadscrew.cli.main

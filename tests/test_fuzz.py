@@ -225,7 +225,7 @@ import io  # noqa: E402
 import tempfile  # noqa: E402
 import tomllib  # noqa: E402
 
-from leadscrew.__main__ import main as cli  # noqa: E402
+from leadscrew.cli import main as cli  # noqa: E402
 from leadscrew.cases import UNITS, load_case  # noqa: E402
 
 EXAMPLES = {p.name: tomllib.loads(p.read_text(encoding="utf-8"))

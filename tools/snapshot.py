@@ -21,7 +21,7 @@ import openpyxl
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "lib"))
 
-from leadscrew.__main__ import main  # noqa: E402
+from leadscrew.cli import main  # noqa: E402
 
 
 def _run(args):
