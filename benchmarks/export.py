@@ -17,7 +17,7 @@ from openpyxl import Workbook, load_workbook
 
 from leadscrew.cases import load_case
 from leadscrew.data import data_dir
-from leadscrew.export import export_case
+from leadscrew.excel import export_case
 from leadscrew.selection import screen
 
 REPEAT = 5

@@ -80,17 +80,11 @@ def test_unknown_axis_exits_2():
     assert "axis: got 'W', must be one of 'X', 'Y', 'Z'" in r.stderr
 
 
-def test_export_without_or_with_the_export_module(tmp_path):
+def test_export_writes_the_workbook(tmp_path):
     out = tmp_path / "case.xlsx"
     r = run("export", CASES / "thk_transfer.toml", "-o", out)
-    try:
-        import leadscrew.export  # noqa: F401
-    except ModuleNotFoundError:
-        assert r.returncode == 1
-        assert "leadscrew.export" in r.stderr and "Traceback" not in r.stderr
-    else:
-        assert r.returncode == 0, r.stderr
-        assert out.exists()
+    assert r.returncode == 0, r.stderr
+    assert out.exists()
 
 
 def test_select_lists_top_candidates():
@@ -115,7 +109,6 @@ def test_select_bad_top_exits_2():
 
 
 def test_export_refuses_to_overwrite_without_force(tmp_path):
-    pytest.importorskip("leadscrew.export")
     out = tmp_path / "sub" / "case.xlsx"          # the folder is made, as `make sheet` needs
     assert run("export", CASES / "thk_transfer.toml", "-o", out).returncode == 0
     r = run("export", CASES / "thk_transfer.toml", "-o", out)
@@ -125,7 +118,6 @@ def test_export_refuses_to_overwrite_without_force(tmp_path):
 
 
 def test_import_writes_a_case_that_reports_like_the_original(tmp_path):
-    pytest.importorskip("leadscrew.export")
     book, toml = tmp_path / "x.xlsx", tmp_path / "cases" / "x.toml"
     assert run("export", CASES / "machine_xyz.toml", "-o", book).returncode == 0
     r = run("import", book, "-o", toml)
@@ -147,7 +139,6 @@ def test_import_writes_a_case_that_reports_like_the_original(tmp_path):
 
 
 def test_export_writes_the_candidates_select_lists(tmp_path):
-    pytest.importorskip("leadscrew.export")
     from openpyxl import load_workbook
     out = tmp_path / "xyz.xlsx"
     r = run("export", CASES / "machine_xyz.toml", "-o", out)
@@ -275,7 +266,6 @@ def _one_error_line(capsys, *names):
 
 def test_export_on_a_full_disk_says_so_in_one_line_and_leaves_no_file(tmp_path, monkeypatch,
                                                                        capsys):
-    pytest.importorskip("leadscrew.export")
     out = tmp_path / "book.xlsx"
     calls = _disk_fills_after_the_first_part(monkeypatch)
     status = main(["export", str(CASES / "thk_transfer.toml"), "-o", str(out)])
@@ -297,7 +287,6 @@ def test_export_on_a_full_disk_says_so_in_one_line_and_leaves_no_file(tmp_path, 
 
 
 def test_case_file_save_on_a_full_disk_leaves_no_partial_file(tmp_path, monkeypatch, capsys):
-    pytest.importorskip("leadscrew.export")
     book, toml = tmp_path / "book.xlsx", tmp_path / "cases" / "case.toml"
     assert main(["export", str(CASES / "machine_xyz.toml"), "-o", str(book)]) == 0
     real = pathlib.Path.write_text

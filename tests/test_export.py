@@ -1231,8 +1231,8 @@ def test_excel_modules_are_at_most_about_600_lines():
 
 
 def test_the_old_module_name_gives_every_public_name():
-    """leadscrew.export is leadscrew.excel by its old name: the command line, the views and the
-    notebooks import from it."""
+    """leadscrew.export is leadscrew.excel by its old name, kept for outside users (the
+    package's own modules import leadscrew.excel: tests/test_layers.py)."""
     import leadscrew.excel
     import leadscrew.export
     for name in leadscrew.export.__all__:

@@ -211,3 +211,13 @@ def test_no_import_circles():
 def test_imports_point_down():
     found = upward_imports(import_graph())
     assert not found, "imports from a lower layer to a higher one:\n  " + "\n  ".join(found)
+
+
+def test_the_package_uses_no_shim_of_its_own():
+    """``leadscrew.export`` (``leadscrew.excel`` by its old name) is kept for outside users:
+    no module of the package imports it."""
+    found = [f"{module} -> leadscrew.export, line {line}"
+             for module, edges in sorted(import_graph().items())
+             for line in edges.get("leadscrew.export", [])]
+    assert not found, "modules that import the shim leadscrew.export (import leadscrew.excel " \
+                      "instead):\n  " + "\n  ".join(found)

@@ -146,7 +146,7 @@ class SectionView:
         return slug(self.title) + ".xlsx"
 
     def export_spec(self):
-        """``(axes, meta, candidates)`` for :func:`leadscrew.export.export_axes`: the case as
+        """``(axes, meta, candidates)`` for :func:`leadscrew.excel.export_axes`: the case as
         the controls now stand (an invalid control raises its :class:`InputError`)."""
         x = self.read_inputs()
         self.compute(x)              # the engine's own refusal first, as the view shows it

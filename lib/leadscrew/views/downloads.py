@@ -14,7 +14,7 @@ from ..case_writer import dumps_case
 from ..cases import AxisCase, Case
 from ..data import data_dir
 from ..errors import InputError
-from ..export import export_axes
+from ..excel import export_axes
 from .tables import message_html
 
 
@@ -89,7 +89,7 @@ class ExportControl:
     a status line and one download link per file.
 
     ``spec`` is a callable that returns ``(axes, meta, candidates)`` for
-    :func:`leadscrew.export.export_axes` from the view's current inputs; ``case`` one that
+    :func:`leadscrew.excel.export_axes` from the view's current inputs; ``case`` one that
     returns the :class:`~leadscrew.cases.Case` of the current inputs; ``report`` one that
     takes the notes typed and returns the review report's HTML text. A workbook is written
     only into ``folder`` (the repository's ``out/``; a :class:`Setting` that Python code

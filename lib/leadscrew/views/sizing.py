@@ -597,7 +597,7 @@ class SizingView(SectionView):
 
     def export_spec(self):
         """The case with the edited axis and the chosen candidate (a machine's other axes as in
-        the case file), and the candidates, for :func:`leadscrew.export.export_axes`."""
+        the case file), and the candidates, for :func:`leadscrew.excel.export_axes`."""
         x = self.read_inputs()
         r = self.compute(x)
         screw, inst = r["selection"].candidate(r["chosen"])
