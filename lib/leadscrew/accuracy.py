@@ -338,12 +338,6 @@ def _lead_error(lead_deviation, position, travel):
 
 
 @formula
-def _worst_case(lead, thermal, elastic):
-    """Worst-case sum of the systematic terms, |lead| + |thermal| + |elastic| [m]."""
-    return absolute(lead) + absolute(thermal) + absolute(elastic)
-
-
-@formula
 def worst_case_varied(lead, variation, thermal, elastic):
     """Worst-case sum of the systematic terms with the travel variation about the mean
     travel line, |lead| + |variation| + |thermal| + |elastic| [m]."""

@@ -187,10 +187,6 @@ class Cells:
             v = float(v)
         return Expr(self.axis.i(name), value=v)
 
-    def _name(self, key):
-        return Expr(self.axis.names[key], value=self.report.quantities[key].value
-                    if key in self.report.quantities else None)
-
     # -- values of a screw from tables and properties, as formulas
     def _material(self, prop):
         if "material_modulus" not in self.axis.names:

@@ -346,10 +346,6 @@ def both(a, b):
     return _logical("AND", False, a, b) if _is_expr(a, b) else np.logical_and(a, b)
 
 
-def _if(cond, a, b):
-    return np.where(cond, a, b) if np.ndim(cond) else (a if cond else b)
-
-
 def lookup(table, key, keys, column=None, columns=None, value=None):
     """The entry of a table for ``key`` in its list ``keys`` (and, for a two-way table,
     ``column`` in ``columns``): ``INDEX(table,MATCH(key,keys,0)[,MATCH(column,columns,0)])``,

@@ -201,7 +201,6 @@ def _f(group, name, kind, text, rule="positive", high=None, optional=False, choi
                  text, optional, low, high, low_open, whole, choices, least_positive)
 
 
-_L = MAX_LENGTH
 #: every input, by group, in the order of the workbook's Inputs sheet
 FIELDS = (
     Field("axis", "mass", "mass", "moving mass (1 g to 1000 t)", low=1e-3, high=1e6),
