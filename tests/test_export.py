@@ -567,6 +567,7 @@ def test_critical_speed_under_axial_load_is_live(tmp_path):
         read_case(paths[0])
 
 
+@pytest.mark.external
 def test_read_case_keeps_cycles_per_hour(tmp_path):
     """The Inputs sheet has cycles per hour as an optional input next to the dwell: a profile
     given by its cycle rate comes back as that rate (not as the dwell it leaves), and editing
