@@ -98,6 +98,7 @@ def circles(graph):
     index, low, stack, on_stack, found = {}, {}, [], set(), []
 
     def visit(v):
+        """Number ``v``, visit what it imports, and pop its component if ``v`` is its root."""
         index[v] = low[v] = len(index)
         stack.append(v)
         on_stack.add(v)
