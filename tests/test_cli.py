@@ -80,17 +80,11 @@ def test_unknown_axis_exits_2():
     assert "axis: got 'W', must be one of 'X', 'Y', 'Z'" in r.stderr
 
 
-def test_export_without_or_with_the_export_module(tmp_path):
+def test_export_writes_the_workbook(tmp_path):
     out = tmp_path / "case.xlsx"
     r = run("export", CASES / "thk_transfer.toml", "-o", out)
-    try:
-        import leadscrew.export  # noqa: F401
-    except ModuleNotFoundError:
-        assert r.returncode == 1
-        assert "leadscrew.export" in r.stderr and "Traceback" not in r.stderr
-    else:
-        assert r.returncode == 0, r.stderr
-        assert out.exists()
+    assert r.returncode == 0, r.stderr
+    assert out.exists()
 
 
 def test_select_lists_top_candidates():
@@ -115,7 +109,6 @@ def test_select_bad_top_exits_2():
 
 
 def test_export_refuses_to_overwrite_without_force(tmp_path):
-    pytest.importorskip("leadscrew.export")
     out = tmp_path / "sub" / "case.xlsx"          # the folder is made, as `make sheet` needs
     assert run("export", CASES / "thk_transfer.toml", "-o", out).returncode == 0
     r = run("export", CASES / "thk_transfer.toml", "-o", out)
@@ -125,7 +118,6 @@ def test_export_refuses_to_overwrite_without_force(tmp_path):
 
 
 def test_import_writes_a_case_that_reports_like_the_original(tmp_path):
-    pytest.importorskip("leadscrew.export")
     book, toml = tmp_path / "x.xlsx", tmp_path / "cases" / "x.toml"
     assert run("export", CASES / "machine_xyz.toml", "-o", book).returncode == 0
     r = run("import", book, "-o", toml)
@@ -147,7 +139,6 @@ def test_import_writes_a_case_that_reports_like_the_original(tmp_path):
 
 
 def test_export_writes_the_candidates_select_lists(tmp_path):
-    pytest.importorskip("leadscrew.export")
     from openpyxl import load_workbook
     out = tmp_path / "xyz.xlsx"
     r = run("export", CASES / "machine_xyz.toml", "-o", out)
@@ -244,7 +235,7 @@ import os  # noqa: E402
 import pathlib  # noqa: E402
 import zipfile  # noqa: E402
 
-from leadscrew.__main__ import main  # noqa: E402
+from leadscrew.cli import main  # noqa: E402
 
 
 def _disk_fills_after_the_first_part(monkeypatch):
@@ -275,7 +266,6 @@ def _one_error_line(capsys, *names):
 
 def test_export_on_a_full_disk_says_so_in_one_line_and_leaves_no_file(tmp_path, monkeypatch,
                                                                        capsys):
-    pytest.importorskip("leadscrew.export")
     out = tmp_path / "book.xlsx"
     calls = _disk_fills_after_the_first_part(monkeypatch)
     status = main(["export", str(CASES / "thk_transfer.toml"), "-o", str(out)])
@@ -297,7 +287,6 @@ def test_export_on_a_full_disk_says_so_in_one_line_and_leaves_no_file(tmp_path, 
 
 
 def test_case_file_save_on_a_full_disk_leaves_no_partial_file(tmp_path, monkeypatch, capsys):
-    pytest.importorskip("leadscrew.export")
     book, toml = tmp_path / "book.xlsx", tmp_path / "cases" / "case.toml"
     assert main(["export", str(CASES / "machine_xyz.toml"), "-o", str(book)]) == 0
     real = pathlib.Path.write_text
@@ -326,7 +315,8 @@ def test_case_file_save_on_a_full_disk_leaves_no_partial_file(tmp_path, monkeypa
 def test_a_killed_case_file_save_is_cleaned_up_on_the_next_one(tmp_path):
     """A temporary case file whose writer is gone (a killed import) is removed by the next
     save into that folder; one of a live writer stays."""
-    from leadscrew.cases import dump_case, load_case
+    from leadscrew.case_writer import dump_case
+    from leadscrew.cases import load_case
     dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
                           capture_output=True, text=True).stdout.strip()
     stale = tmp_path / f".leadscrew-{dead}-abc.toml"
@@ -335,3 +325,17 @@ def test_a_killed_case_file_save_is_cleaned_up_on_the_next_one(tmp_path):
     live.write_text("")
     dump_case(load_case(CASES / "teaching.toml"), tmp_path / "t.toml")
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted([live.name, "t.toml"])
+
+
+def test_the_script_and_python_m_both_run_cli_main():
+    """``python -m leadscrew`` (``__main__``) and the ``leadscrew`` script of pyproject.toml
+    both run :func:`leadscrew.cli.main`, where the command line is."""
+    import tomllib
+    from pathlib import Path
+
+    import leadscrew.__main__
+    import leadscrew.cli
+    pyproject = Path(__file__).resolve().parents[1] / "pyproject.toml"
+    scripts = tomllib.loads(pyproject.read_text(encoding="utf-8"))["project"]["scripts"]
+    assert scripts == {"leadscrew": "leadscrew.cli:main"}
+    assert leadscrew.__main__.main is leadscrew.cli.main

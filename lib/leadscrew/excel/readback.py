@@ -14,9 +14,10 @@ from openpyxl import load_workbook
 
 from ..drive import Motor
 from ..errors import InputError
+from ..inputs import Installation, Requirements, Screw
 from ..motion import PHASE_NAMES, Axis, MoveProfile
 from ..schema import field_of as schema_field
-from ..sizing import Design, Installation, Requirements, Screw
+from ..sizing import Design
 from ..units import deg, unit_system
 from .book import EXTRA_KINDS
 from .inputs import GROUP_PREFIX, INPUTS, snap
@@ -209,7 +210,7 @@ def _meta_of(wb):
 
 def read_case(path):
     """An edited workbook as a :class:`leadscrew.cases.Case`, ready for
-    :func:`leadscrew.cases.dump_case`.
+    :func:`leadscrew.case_writer.dump_case`.
 
     The axes' inputs come from the Inputs sheets (see :func:`read_inputs`); name, revision,
     date, quantity, notes and whether it is a machine from the case block of the Tables sheet;
