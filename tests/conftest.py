@@ -75,7 +75,7 @@ def tmp_out(tmp_path):
 #: library's doctests, test the engine itself and carry the ``engine`` mark:
 #: ``pytest -m engine`` runs them alone in about 20 s
 _AROUND_THE_ENGINE = {"test_views.py", "test_browser.py", "test_serving.py", "test_export.py",
-                      "test_cli.py", "test_fuzz.py", "test_review.py"}
+                      "test_cli.py", "test_fuzz.py", "test_review.py", "test_recalc.py"}
 
 
 def pytest_collection_modifyitems(config, items):

@@ -37,7 +37,7 @@ BOOK_CASES = ["thk_transfer", "article_acme", "vertical_axis"]
 
 _KEY = re.compile(r"'\[(?P<book>[^\]]+)\](?P<sheet>.+)'!(?P<ref>[A-Z]+[0-9]+)")
 
-#: seconds each workbook took: {(case, what): s}; printed at the end of the module
+#: seconds each workbook took: {(case, what): (wall, CPU)}; printed at the end of the module
 TIMES = {}
 
 
@@ -50,15 +50,20 @@ class Engine:
 
     def __init__(self, path, label):
         self.path, self.label = Path(path), label
-        t = time.perf_counter()
+        clock = time.perf_counter(), time.process_time()
         self.model = formulas.ExcelModel().loads(str(path)).finish()
-        TIMES[label, "load"] = time.perf_counter() - t
+        TIMES[label, "load"] = time.perf_counter() - clock[0], time.process_time() - clock[1]
         self.source = load_workbook(path)
         self.formulas = {(ws.title, c.coordinate): c.value for ws in self.source
                          for row in ws.iter_rows() for c in row if c.data_type == "f"}
         self.book = load_workbook(path, data_only=True)
         self.stored = {(s, r): self.book[s][r].value for s, r in self.formulas}
         self.sheets = {ws.title.upper(): ws.title for ws in self.source}
+        #: the named results: every cell of a defined name, and every formula on a Checks
+        #: sheet (each check's value, limit, margin, result and governing mark)
+        self.results = {(s, r.replace("$", "")) for dn in self.source.defined_names.values()
+                        for s, r in dn.destinations if ":" not in r} | \
+            {(s, r) for s, r in self.formulas if s.startswith("Checks")}
         self.file = Path(path).name
         self.edited = {}
 
@@ -66,20 +71,25 @@ class Engine:
         """The engine's name of the cell ``sheet!ref``."""
         return f"'[{self.file}]{sheet.upper()}'!{ref}"
 
-    def recalculate(self, edits=None, what="full"):
+    def recalculate(self, edits=None, what="full", results_only=False):
         """``{(sheet, ref): value}`` of every cell (formulas and constants), ``edits``
-        ({(sheet, ref): value}, None for a blank cell) typed into the book first."""
+        ({(sheet, ref): value}, None for a blank cell) typed into the book first; with
+        ``results_only``, of the :attr:`results` and what they need (about a fifth of the
+        time: the Candidates, Purchasing and Inputs unit labels are not computed)."""
         inputs = {self.key(s, r): [[schedula.EMPTY]] if v is None else v
                   for (s, r), v in (edits or {}).items()}
-        t = time.perf_counter()
-        sol = self.model.calculate(inputs=inputs)
-        TIMES[self.label, what] = time.perf_counter() - t
+        want = self.results if results_only else self.formulas
+        clock = time.perf_counter(), time.process_time()
+        sol = self.model.calculate(inputs=inputs, outputs=[self.key(s, r) for s, r in want]
+                                   if results_only else None)
+        TIMES[self.label, what] = time.perf_counter() - clock[0], \
+            time.process_time() - clock[1]
         out = {}
         for k, rng in sol.items():
             m = _KEY.fullmatch(k) if isinstance(k, str) else None
             if m and m["book"] == self.file and m["sheet"] in self.sheets:
                 out[self.sheets[m["sheet"]], m["ref"]] = plain(rng)
-        missing = set(self.formulas) - set(out)
+        missing = set(want) - set(out)
         assert not missing, f"the engine computed no value for {sorted(missing)[:10]}"
         return self.show(out)
 
@@ -194,9 +204,9 @@ def engine(tmp_path_factory):
             cache[name] = eng, eng.recalculate()
         return cache[name]
     yield get
-    print(f"\nin-process recalculation (formulas {formulas.__version__}), seconds:")
-    for (label, what), s in TIMES.items():
-        print(f"  {label:14s} {what:24s} {s:5.1f}")
+    print(f"\nin-process recalculation (formulas {formulas.__version__}), seconds (wall, CPU):")
+    for (label, what), (wall, cpu) in TIMES.items():
+        print(f"  {label:14s} {what:24s} {wall:5.1f} {cpu:5.1f}")
 
 
 @pytest.mark.parametrize("name", BOOK_CASES)
@@ -246,7 +256,8 @@ def edited(eng, label):
     if label not in eng.edited:
         typed_values, _ = EDITS[label]
         eng.edited[label] = eng.recalculate(
-            {eng.input_cell(name): v for name, v in typed_values.items()}, what=label)
+            {eng.input_cell(name): v for name, v in typed_values.items()}, what=label,
+            results_only=True)
     return eng.show(eng.edited[label])
 
 
