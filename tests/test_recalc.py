@@ -9,12 +9,13 @@ same books in tests/test_export.py (mark ``external``, ``make check``).
 Loading a one-axis book into the engine takes about 6-9 s on the 2-core machine and a full
 recalculation about 2 s; each workbook is loaded once per module (``engine``) and an edit is a
 recalculation of the loaded model with the edited Inputs cells. The three-axis machine (about
-25 s to load) and the teaching case are left to LibreOffice and Gnumeric, to keep ``make test``
-short.
+16 s to load) and the teaching case are recalculated in ``make check`` only (LEADSCREW_CHECK=1),
+to keep ``make test`` short.
 """
 
 import contextlib
 import math
+import os
 import re
 import time
 import zipfile
@@ -32,8 +33,10 @@ from formulas.tokens.operand import XlError
 from leadscrew.export import export_case, read_inputs
 from test_export import case, cell_of, compare, set_input
 
-#: the example cases whose every formula is recalculated here (the machine is not: see above)
-BOOK_CASES = ["thk_transfer", "article_acme", "vertical_axis"]
+#: the example cases whose every formula is recalculated in make test; make check
+#: (LEADSCREW_CHECK=1) adds the other two (about 30 s more)
+BOOK_CASES = ["thk_transfer", "article_acme", "vertical_axis"] + (
+    ["teaching", "machine_xyz"] if os.environ.get("LEADSCREW_CHECK", "") == "1" else [])
 
 _KEY = re.compile(r"'\[(?P<book>[^\]]+)\](?P<sheet>.+)'!(?P<ref>[A-Z]+[0-9]+)")
 
@@ -63,7 +66,7 @@ class Engine:
         #: sheet (each check's value, limit, margin, result and governing mark)
         self.results = {(s, r.replace("$", "")) for dn in self.source.defined_names.values()
                         for s, r in dn.destinations if ":" not in r} | \
-            {(s, r) for s, r in self.formulas if s.startswith("Checks")}
+            {(s, r) for s, r in self.formulas if s.endswith("Checks")}
         self.file = Path(path).name
         self.edited = {}
 
@@ -216,7 +219,9 @@ def test_every_formula_recalculates_to_the_stored_value(engine, name):
     eng, values = engine(name)
     assert assert_book_equals_stored(eng, values, eng.stored) > 500
     eng.show(values)
-    assert assert_checks_follow(eng.book, case(name).report()) > 40
+    c = case(name)
+    for axis, report in c.reports().items():
+        assert assert_checks_follow(eng.book, report, f"{axis}_" if c.machine else "") > 40
 
 
 # ------------------------------------------------------------------------------- the edits
