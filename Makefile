@@ -36,7 +36,7 @@ test: $(STAMP)
 	@$(PYTEST) -m "not external" $(PYTEST_ARGS); status=$$?; rm -rf $$tmp; exit $$status
 
 check: $(STAMP)
-	@$(PYTEST) $(PYTEST_ARGS); status=$$?; rm -rf $$tmp; exit $$status
+	@LEADSCREW_CHECK=1 $(PYTEST) $(PYTEST_ARGS); status=$$?; rm -rf $$tmp; exit $$status
 
 sheet: $(STAMP)
 	$(BIN)/python -m leadscrew export data/cases/thk_transfer.toml -o out/thk_transfer.xlsx --force
