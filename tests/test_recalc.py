@@ -6,11 +6,11 @@ exported file, compiles every cell and defined name and computes the book from i
 alone (a stored value is never read back as a result). LibreOffice and Gnumeric recalculate the
 same books in tests/test_export.py (mark ``external``, ``make check``).
 
-Loading a one-axis book into the engine takes about 6-9 s on the 2-core machine and a full
-recalculation about 2 s; each workbook is loaded once per module (``engine``) and an edit is a
-recalculation of the loaded model with the edited Inputs cells. The three-axis machine (about
-16 s to load) and the teaching case are recalculated in ``make check`` only (LEADSCREW_CHECK=1),
-to keep ``make test`` short.
+Loading a one-axis book into the engine takes about 5-7 s of CPU, a full recalculation about
+2 s and one of the named results alone about 0.5-1 s: each workbook is loaded once per module
+(``engine``), and an edit is a recalculation of the loaded model with the edited Inputs cells.
+The three-axis machine (about 16 s to load) and the teaching case are recalculated in
+``make check`` only (LEADSCREW_CHECK=1), to keep ``make test`` short.
 """
 
 import contextlib
@@ -26,10 +26,10 @@ import formulas
 import numpy as np
 import pytest
 import schedula
-from openpyxl import load_workbook
-
 from formulas.cell import Cell, CellWrapper, wrap_cell_func
 from formulas.tokens.operand import XlError
+from openpyxl import load_workbook
+
 from leadscrew.export import export_case, read_inputs
 from test_export import case, cell_of, compare, set_input
 
@@ -146,9 +146,10 @@ def plain(rng):
 
 def same(got, stored):
     """A recalculated value equals the stored one: numbers to a relative 1e-9 (the engine
-    and the library add the same terms in other orders; see ``ulps`` in the report), a
-    number within 1e-300 of zero is zero; texts exactly (an empty text reads as None from a
-    stored value); booleans as booleans, never as 0 or 1."""
+    rounds each numeric constant it loads to 15 decimal places, so a unit size such as
+    lb*in^2 = 2.93e-4 kg*m^2 keeps 12 digits: the books differ from the library by at most
+    7e-13, in the unit conversions), texts exactly (an empty text reads as None from a stored
+    value), booleans as booleans, never as 0 or 1."""
     if isinstance(got, bool) or isinstance(stored, bool):
         return type(got) is type(stored) and got == stored
     if isinstance(got, (int, float)) and isinstance(stored, (int, float)):
