@@ -111,7 +111,9 @@ def tmp_out(tmp_path):
 #: import reaches a widget or plotting module (:func:`reaches_widgets`): ``pytest -m engine``
 #: runs them alone in seconds, and imports no widget
 _AROUND_THE_ENGINE = {"test_views.py", "test_browser.py", "test_serving.py", "test_export.py",
-                      "test_cli.py", "test_fuzz.py", "test_review.py", "test_recalc.py"}
+                      "test_cli.py", "test_fuzz.py", "test_review.py", "test_recalc.py",
+                      # imports every module of the package, views too, with pkgutil
+                      "test_docstrings.py"}
 
 #: top-level modules of the user interface: a test that imports them is not an engine test
 WIDGET_MODULES = {"ipywidgets", "matplotlib", "IPython", "ipykernel"}
