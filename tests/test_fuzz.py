@@ -546,15 +546,13 @@ def _expected(case, key, value):
     """What a number typed in the cell of ``key`` stands for in SI, or None when the test
     cannot say (text, an external force per phase ...)."""
     from leadscrew.excel import INPUTS
-    from leadscrew.excel.book import EXTRA_KINDS as _EXTRA_KINDS
     from leadscrew.units import unit_system
     group, field_ = key.split(".", 1)
     kind = {(g, f): kind for g, f, kind, *_ in INPUTS}.get((group, field_))
     if kind is None or field_.startswith("external ") or isinstance(value, bool) or \
             not isinstance(value, (int, float)):
         return None
-    return float(value) if kind in _EXTRA_KINDS else \
-        unit_system(case.units).from_display(float(value), kind)
+    return unit_system(case.units).from_display(float(value), kind)
 
 
 def _run_book(name, k, value):

@@ -62,8 +62,8 @@ from .speed import DN_LIMIT
 # the unit parser and the catalogues live in their own modules; a case file's names for them
 from .catalogue import (THREAD_FRICTION, CatalogueEntry, catalogue,  # noqa: F401
                         catalogue_screw, catalogue_screws)
-from .quantities import (UNITS, CaseError, format_quantity, parse_quantity,  # noqa: F401
-                         plain_number)
+from .quantities import (UNITS, CaseError, case_kind, format_quantity,  # noqa: F401
+                         parse_quantity, plain_number)
 
 __all__ = ["CaseError", "UNITS", "parse_quantity", "Selection", "AxisCase", "Case",
            "load_case", "loads_case", "case_to_dict", "dump_case", "dumps_case",
@@ -85,10 +85,6 @@ def _choices(name):
     return schema.choices(_CHOICE_LISTS[name])
 
 
-#: unit kinds of the schema that the case files parse as another kind of the same dimension
-_PARSED_AS = {"small_length": "length", "speed": "angular_speed"}
-
-
 def _case_kind(f):
     """How a case file writes the schema field ``f``: a key of UNITS (a number with a unit),
     'number', 'int', 'text', 'supports', 'bool', 'choice' or 'external_force'."""
@@ -102,8 +98,7 @@ def _case_kind(f):
         return f.kind
     if f.whole:
         return "int"
-    kind = _PARSED_AS.get(f.kind, f.kind)
-    return kind if kind in UNITS else "number"
+    return case_kind(f.kind) or "number"      # 'small_length' is written as a 'length'
 
 
 # section -> {field: kind}: the sizing inputs from the one input schema (leadscrew.schema), and

@@ -1,6 +1,7 @@
 """Quantities as a case file writes them: ``"number unit"`` text, parsed to SI and written back.
 
-:data:`UNITS` lists, per unit kind, the units a case file may use and the size of each in SI;
+:data:`UNITS` lists, per unit kind, the units a case file may use and the size of each in SI
+(read from the one table of unit kinds, :data:`leadscrew.units.KINDS`);
 :func:`parse_quantity` reads ``"1000 mm"`` as 1.0 (a length), refusing a unit of another kind
 with a message that names the field; :func:`format_quantity` writes an SI value back in the
 display units of a case (or in SI where those would not round-trip exactly).
@@ -19,7 +20,7 @@ from . import units as U
 from .errors import InputError, Shown, show_value
 
 __all__ = ["CaseError", "UNITS", "DUMP_UNITS", "SI_UNITS", "NUMBER", "parse_quantity",
-           "plain_number", "format_quantity"]
+           "plain_number", "format_quantity", "case_kind"]
 
 
 class CaseError(InputError):
@@ -36,55 +37,42 @@ def _shown(value):
     return Shown(show_value(value))
 
 
-#: kind -> {unit text: size of one unit in SI}. Angles are in degrees (Axis.incline is degrees).
-UNITS = {
-    "length": {"m": U.m, "mm": U.mm, "cm": 1e-2, "um": U.um, "micron": U.um, "in": U.inch,
-               "inch": U.inch, "ft": U.ft, "mil": 1e-3 * U.inch},
-    "mass": {"kg": U.kg, "g": 1e-3, "lb": U.lb, "lbm": U.lb},
-    "force": {"N": U.N, "kN": U.kN, "lbf": U.lbf, "lb": U.lbf},
-    "time": {"s": U.s, "ms": U.ms, "min": 60.0, "h": U.h},
-    "hours": {"h": 1.0, "min": 1 / 60},
-    "linear_speed": {"m/s": 1.0, "mm/s": U.mm_s, "in/s": U.in_s, "m/min": 1 / 60,
-                     "mm/min": U.mm / 60, "in/min": U.inch / 60, "ft/min": U.ft / 60},
-    "acceleration": {"m/s^2": 1.0, "mm/s^2": U.mm, "in/s^2": U.inch, "ft/s^2": U.ft},
-    "torque": {"N*m": U.Nm, "Nm": U.Nm, "N*mm": U.Nmm, "Nmm": U.Nmm, "mN*m": 1e-3,
-               "lbf*in": U.lbf_in, "lb*in": U.lbf_in, "lbf-in": U.lbf_in, "lb-in": U.lbf_in,
-               "in*lbf": U.lbf_in, "in-lb": U.lbf_in, "in-lbf": U.lbf_in,
-               "lbf*ft": 12 * U.lbf_in, "oz*in": U.lbf_in / 16, "ozf*in": U.lbf_in / 16},
-    "inertia": {"kg*m^2": U.kg_m2, "kg*cm^2": U.kg_cm2, "kg*mm^2": 1e-6, "g*cm^2": 1e-7,
-                "lb*in^2": U.lb_in2, "oz*in^2": U.lb_in2 / 16},
-    "angular_speed": {"rpm": U.rpm, "rev/min": U.rpm, "r/min": U.rpm, "rad/s": 1.0,
-                      "rev/s": 2 * math.pi, "rps": 2 * math.pi},
-    "stress": {"Pa": U.Pa, "kPa": 1e3, "MPa": U.MPa, "GPa": U.GPa, "N/mm^2": U.MPa,
-               "psi": U.psi, "ksi": 1e3 * U.psi},
-    "temperature_difference": {"K": 1.0, "degC": 1.0, "C": 1.0, "degF": U.degF, "F": U.degF},
-    "stiffness": {"N/m": 1.0, "N/mm": 1e3, "N/um": 1e6, "kN/mm": 1e6, "lbf/in": U.lbf / U.inch,
-                  "lb/in": U.lbf / U.inch},
-    "angle": {"deg": 1.0, "rad": 180 / math.pi},
-    "frequency": {"Hz": 1.0, "kHz": 1e3},
-}
+def _case_kinds():
+    """``{case kind: UnitKind}``: the row of :data:`leadscrew.units.KINDS` that holds each case
+    kind's units, in the table's order."""
+    return {k.case: k for k in U.KINDS.values() if k.spellings is not None}
 
-_KIND_TEXT = {"linear_speed": "linear speed", "angular_speed": "rotational speed",
-              "temperature_difference": "temperature difference", "hours": "time in hours"}
+
+_CASE_KINDS = _case_kinds()
+
+#: kind -> {unit text: size of one unit in SI}, from :data:`leadscrew.units.KINDS`. Angles are
+#: in degrees (Axis.incline is degrees), 'hours' in hours.
+UNITS = {case: dict(k.spellings) for case, k in _CASE_KINDS.items()}
 
 #: the unit each kind is written in by :func:`dump_case`, per display system
-DUMP_UNITS = {
-    "metric": {"length": "mm", "mass": "kg", "force": "N", "time": "s", "hours": "h",
-               "linear_speed": "mm/s", "acceleration": "mm/s^2", "torque": "N*m",
-               "inertia": "kg*cm^2", "angular_speed": "rpm", "stress": "MPa",
-               "temperature_difference": "K", "stiffness": "N/um", "angle": "deg",
-               "frequency": "Hz"},
-    "inch": {"length": "in", "mass": "lb", "force": "lbf", "time": "s", "hours": "h",
-             "linear_speed": "in/s", "acceleration": "in/s^2", "torque": "lbf*in",
-             "inertia": "lb*in^2", "angular_speed": "rpm", "stress": "psi",
-             "temperature_difference": "degF", "stiffness": "lbf/in", "angle": "deg",
-             "frequency": "Hz"},
-}
-SI_UNITS = {"length": "m", "mass": "kg", "force": "N", "time": "s", "hours": "h",
-             "linear_speed": "m/s", "acceleration": "m/s^2", "torque": "N*m",
-             "inertia": "kg*m^2", "angular_speed": "rad/s", "stress": "Pa",
-             "temperature_difference": "K", "stiffness": "N/m", "angle": "deg",
-             "frequency": "Hz"}
+DUMP_UNITS = {system: {case: k.written[i] for case, k in _CASE_KINDS.items()}
+              for i, system in enumerate(("metric", "inch"))}
+#: the unit each kind is written in where the display unit would not round-trip: its first
+#: unit of size 1
+SI_UNITS = {case: next(u for u, size in k.spellings.items() if size == 1.0)
+            for case, k in _CASE_KINDS.items()}
+
+
+def case_kind(kind):
+    """The case files' kind (a key of :data:`UNITS`) of the unit kind ``kind`` of
+    :data:`leadscrew.units.KINDS`, or None where a case file writes it as a plain number.
+
+    >>> case_kind("small_length"), case_kind("speed"), case_kind("ratio")
+    ('length', 'angular_speed', None)
+    """
+    row = U.KINDS.get(kind)
+    return None if row is None else row.case
+
+
+def _words(kind):
+    """The case kind ``kind`` in words, for the messages ('rotational speed')."""
+    return _CASE_KINDS[kind].words
+
 
 NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
 
@@ -104,7 +92,10 @@ def _normalise_unit(text):
 
 
 def _kinds_of(unit):
-    return [k for k, table_ in UNITS.items() if unit in table_ and k != "hours"]
+    """The case kinds (but 'hours') whose units include ``unit``, a kind that writes it back
+    first ('lb' is a mass before it is a force)."""
+    kinds = [k for k, table_ in UNITS.items() if unit in table_ and k != "hours"]
+    return sorted(kinds, key=lambda k: unit not in _CASE_KINDS[k].written)
 
 
 def parse_quantity(text, kind, name="value", source=None):
@@ -128,7 +119,7 @@ def parse_quantity(text, kind, name="value", source=None):
         Value in SI units (degrees for 'angle', hours for 'hours')
     """
     allowed = ", ".join(UNITS[kind])
-    what = _KIND_TEXT.get(kind, kind)
+    what = _words(kind)
     if isinstance(text, bool):
         raise CaseError(source, name, text, f"must be a {what}: a string like \"12 "
                         f"{next(iter(UNITS[kind]))}\" with a unit in {allowed}")
@@ -152,7 +143,7 @@ def parse_quantity(text, kind, name="value", source=None):
     if unit not in table_:
         others = _kinds_of(unit)
         if others:
-            hint = f"is a {_KIND_TEXT.get(others[0], others[0])}, but "
+            hint = f"is a {_words(others[0])}, but "
         else:
             close = difflib.get_close_matches(unit, list(table_), n=1)
             hint = f"has an unknown unit {unit!r}" + (f" (did you mean {close[0]!r}?)"

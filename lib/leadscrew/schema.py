@@ -28,6 +28,7 @@ import re
 from dataclasses import dataclass
 
 from .errors import InputError, UnknownNameError
+from .units import KINDS
 
 __all__ = ["Field", "FIELDS", "GROUPS", "fields_of", "field_of", "validate", "choices",
            "MAX_LENGTH", "check_text"]
@@ -59,28 +60,22 @@ def check_text(where, value):
     return value
 
 
-#: the shortest length a positive length input may have [m]: 1 µm
-MIN_LENGTH = 1e-6
+def least_positive_of(kind):
+    """The smallest value a positive input of ``kind`` may have, in SI (the table of unit
+    kinds, :data:`leadscrew.units.KINDS`), or None.
 
-#: the smallest value a positive input of these kinds may have, in SI: a feed of 1 µm/s, an
-#: acceleration of 1 µm/s², a time of 1 µs. Smaller ones are typing errors, and one of 1e-300
-#: would underflow the move's top speed to 0.
-MIN_POSITIVE = {"linear_speed": 1e-6, "acceleration": 1e-6, "time": 1e-6,
-                # a torque of 1 µN·m, a top speed of 1 mrad/s, 1 nm of accuracy or resolution,
-                # 36 s of life, a DN value of 1000, an inertia of 0.01 g·mm², 1 N/m, 1 mHz:
-                # a limit below these is a typing error, and one of 1e-300 overflows its
-                # margin (value/limit) to infinity
-                "torque": 1e-6, "speed": 1e-3, "small_length": 1e-9, "hours": 1e-2,
-                "dn": 1e3, "inertia": 1e-12, "stiffness": 1.0, "frequency": 1e-3,
-                # a load rating of 1 N, an allowable stress of 1 kPa
-                "force": 1.0, "stress": 1e3}
+    >>> least_positive_of("length"), least_positive_of("small_length"), least_positive_of("ratio")
+    (1e-06, 1e-09, None)
+    """
+    row = KINDS.get(kind)
+    return None if row is None else row.least_positive
 
-#: unit symbols of SI for the messages
-_SI_UNIT = {"length": "m", "small_length": "m", "mass": "kg", "force": "N", "time": "s",
-            "hours": "h", "linear_speed": "m/s", "acceleration": "m/s²", "torque": "N·m",
-            "inertia": "kg·m²", "speed": "rad/s", "stress": "Pa", "angle": "deg",
-            "temperature_difference": "K", "stiffness": "N/m", "dn": "mm·rpm",
-            "frequency": "Hz"}
+
+def _message_unit(kind):
+    """The unit symbol the messages give a value of ``kind`` in: the unit the field holds it
+    in (SI; degrees for an angle; '' for a ratio or a count)."""
+    row = KINDS.get(kind)
+    return "" if row is None else row.held_in
 
 
 @dataclass(frozen=True)
@@ -151,7 +146,7 @@ class Field:
             if not isinstance(value, str):
                 raise InputError(where, value, self.allowed())
             return check_text(where, value)
-        unit = _SI_UNIT.get(self.kind, "")
+        unit = _message_unit(self.kind)
         if isinstance(value, (bool, str)) or not isinstance(value, numbers.Real):
             raise InputError(where, value, self.allowed(), unit=unit)
         try:
@@ -183,10 +178,8 @@ def _f(group, name, kind, text, rule="positive", high=None, optional=False, choi
         high = 1.0 if high is None else high
     if kind == "length":
         high = MAX_LENGTH if high is None else high
-        if rule == "positive":              # a length of 1e-300 m is a typing error too
-            low, low_open = MIN_LENGTH, False
-    if rule == "positive" and kind in MIN_POSITIVE:
-        low, low_open = MIN_POSITIVE[kind], False
+    if rule == "positive" and least_positive_of(kind) is not None:
+        low, low_open = least_positive_of(kind), False
     if given_low is not None:             # a bound of its own (a ratio, a signed quantity)
         low, low_open = given_low, False
     return Field(group, name, "text" if rule == "text" else "bool" if rule == "bool" else kind,
@@ -274,7 +267,7 @@ FIELDS = (
     _f("installation", "axial_load_on_whirl", None,
        "critical-speed check under the peak axial force (yes/no)", "bool"),
     _f("motor", "rotor_inertia", "inertia", "rotor inertia", "non_negative", high=1e3,
-       least_positive=MIN_POSITIVE["inertia"]),
+       least_positive=least_positive_of("inertia")),
     _f("motor", "rated_torque", "torque", "rated (continuous) torque", optional=True,
        high=1e5),
     _f("motor", "peak_torque", "torque", "peak torque", optional=True, high=1e5),
@@ -303,9 +296,9 @@ FIELDS = (
     _f("requirements", "delta_t", "temperature_difference", "temperature rise ΔT", "finite",
        low=-1000.0, high=1000.0),
     _f("requirements", "repeatability", "small_length", "repeatability", "non_negative",
-       high=0.1, least_positive=MIN_POSITIVE["small_length"]),
+       high=0.1, least_positive=least_positive_of("small_length")),
     _f("requirements", "backlash", "small_length", "allowed backlash", "non_negative",
-       optional=True, high=0.1, least_positive=MIN_POSITIVE["small_length"]),
+       optional=True, high=0.1, least_positive=least_positive_of("small_length")),
     _f("requirements", "resolution", "small_length", "required resolution", optional=True,
        high=0.1),
     _f("requirements", "servo_bandwidth", "frequency", "servo (velocity-loop) bandwidth (blank: "

@@ -29,8 +29,6 @@ from ..thrust import nut_materials
 from ..units import UNIT_SYSTEMS, unit_system
 
 #: unit kinds the unit systems do not know, with their (label, size): the DN value
-EXTRA_KINDS = {"dn": ("mm·rpm", 1.0)}
-
 YELLOW = PatternFill("solid", fgColor="FFF9C4")
 GREY = PatternFill("solid", fgColor="EEEEEE")
 HEAD = PatternFill("solid", fgColor="1F4E79")
@@ -150,9 +148,9 @@ class Book:
         ws = self.tables
         write_title(ws, "Tables", "Reference data the formulas look up (from the package's data/)")
         row = 4
-        # units: kind x system sizes and labels
+        # units: kind x system sizes and labels (the table of unit kinds, units.KINDS)
         systems = list(UNIT_SYSTEMS)
-        kinds = list(unit_system("metric").kinds()) + list(EXTRA_KINDS)
+        kinds = list(unit_system("metric").kinds())
         self.kinds = kinds
         write_header(ws, row, ["unit kind"] + [f"size {s}" for s in systems]
                      + [f"label {s}" for s in systems])
@@ -160,8 +158,7 @@ class Book:
             r = row + 1 + i
             put_text(ws.cell(r, 1), k)
             for j, s in enumerate(systems):
-                label, size = EXTRA_KINDS[k] if k in EXTRA_KINDS else (
-                    UNIT_SYSTEMS[s].label(k), UNIT_SYSTEMS[s].size(k))
+                label, size = UNIT_SYSTEMS[s].label(k), UNIT_SYSTEMS[s].size(k)
                 ws.cell(r, 2 + j, size)
                 put_text(ws.cell(r, 2 + len(systems) + j), label)
         last = row + len(kinds)

@@ -23,7 +23,7 @@ from ..motion import (cycles_dwell, move_time, peak_speed, phase_force, phase_ma
                       ramp_acceleration, ramp_time, round_trip, run_time)
 from ..sizing import size_axis
 from ..units import UNIT_SYSTEMS, deg, unit_system
-from .book import (EXTRA_KINDS, HEAD, HEAD_FONT, SECTION_FONT, THIN, UNKNOWN, cell_ref,
+from .book import (HEAD, HEAD_FONT, SECTION_FONT, THIN, UNKNOWN, cell_ref,
                    note_row, put_formula, put_text, write_header, write_title)
 from .checks import checks_sheet
 from .formats import display_format, sig_format
@@ -97,11 +97,11 @@ class AxisSheets:
 
     def unit_size(self, kind):
         """The size of one display unit of ``kind`` as the Tables sheet holds it."""
-        return EXTRA_KINDS[kind][1] if kind in EXTRA_KINDS else self.units.size(kind)
+        return self.units.size(kind)
 
     def unit_label(self, kind):
         """The display-unit label of ``kind`` that :meth:`label`'s formula gives."""
-        return EXTRA_KINDS[kind][0] if kind in EXTRA_KINDS else self.units.label(kind)
+        return self.units.label(kind)
 
     def write_label(self, ws, row, col, kind):
         """A live unit label (follows the units cell) with its text stored."""
@@ -253,8 +253,7 @@ class AxisSheets:
         if kind in ("text", None):
             pass
         else:
-            put_text(ws.cell(r, 4), EXTRA_KINDS[kind][0] if kind in EXTRA_KINDS
-                     else UNIT_SYSTEMS["SI"].label(kind))
+            put_text(ws.cell(r, 4), UNIT_SYSTEMS["SI"].label(kind))
             si = Expr(f"C{r}")
             d = put_formula(self.book, ws.cell(r, 5),
                             where(is_number(si), si / self.size_expr(kind), si),

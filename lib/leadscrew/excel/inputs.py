@@ -13,7 +13,7 @@ from ..motion import PHASE_NAMES
 from ..schema import field_of as schema_field
 from ..supports import end_supports
 from ..units import UNIT_SYSTEMS, deg
-from .book import (EXTRA_KINDS, GREY, THIN, UNKNOWN, YELLOW, cell_ref, put_formula, put_text,
+from .book import (GREY, THIN, UNKNOWN, YELLOW, cell_ref, put_formula, put_text,
                    write_header, write_title)
 from .formats import display_format, input_format
 
@@ -161,8 +161,7 @@ def write_inputs(ax):
                 dvs[choices].add(v.coordinate)
         else:
             if value is not None:
-                v.value = snap(float(ax.units.to_display(value, kind) if kind not in
-                                     EXTRA_KINDS else value))
+                v.value = snap(float(ax.units.to_display(value, kind)))
             v.number_format = input_format(v.value)
             validate_number(ax, ws, v, schema_field(
                 group, "external_force" if field.startswith("external ") else field),
@@ -177,8 +176,7 @@ def write_inputs(ax):
             si.number_format = display_format(ax.book.cache.get(
                 (ws.title, si.coordinate)))
             si.fill = GREY
-            put_text(ws.cell(row, 6), EXTRA_KINDS[kind][0] if kind in EXTRA_KINDS
-                     else UNIT_SYSTEMS["SI"].label(kind))
+            put_text(ws.cell(row, 6), UNIT_SYSTEMS["SI"].label(kind))
             ax.book.name(name, cell_ref(ws.title, "E", row))
         for j in range(1, 8):
             ws.cell(row, j).border = THIN
@@ -193,7 +191,7 @@ def write_inputs(ax):
 def validate_number(ax, ws, cell, field, kind, optional):
     """Data validation of a numeric input from its schema limits, in display units: a
     negative mass, text or a date is refused with a message naming what is allowed."""
-    size = 1.0 if kind in EXTRA_KINDS else ax.units.size(kind)
+    size = ax.units.size(kind)
     lo = -1e300 if field.low is None else field.low / size
     hi = 1e300 if field.high is None else field.high / size
     if field.low_open and lo == 0:        # 'greater than 0': from the smallest positive

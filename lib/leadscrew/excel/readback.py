@@ -18,7 +18,6 @@ from ..motion import PHASE_NAMES, Axis, MoveProfile
 from ..schema import field_of as schema_field
 from ..sizing import Design, Installation, Requirements, Screw
 from ..units import deg, unit_system
-from .book import EXTRA_KINDS
 from .inputs import GROUP_PREFIX, INPUTS, snap
 
 __all__ = ["read_inputs", "read_case", "MAX_WORKBOOK_BYTES"]
@@ -150,7 +149,10 @@ def _read_axes(wb):
                     except ValueError:
                         raise InputError(f"{ws.title}!C{row[2].row} ({key})", raw,
                                          "must be a number") from None
-                value = raw if kind in EXTRA_KINDS else _clean_si(
+                # a DN value is kept as typed (it is in mm·rpm in every system, as it was
+                # before 'dn' joined the table of unit kinds); the others are read as the
+                # case loader reads the case file's text
+                value = raw if kind == "dn" else _clean_si(
                     us.from_display(snap(float(raw)), kind), group, field, us.name)
             blank.setdefault(field, where)
             if field.startswith("external "):
