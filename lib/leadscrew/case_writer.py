@@ -13,10 +13,10 @@ import re
 from dataclasses import fields
 from pathlib import Path
 
-from .cases import AXIS_TABLES, REQUIRED, SCHEMA, loads_case
+from .cases import AXIS_TABLES, REQUIRED, SCHEMA, loads_case, written_tables
 from .errors import InputError
 from .files import write_into_place
-from .quantities import UNITS, format_quantity
+from .quantities import UNITS, format_quantity, parse_quantity, plain_number
 
 __all__ = ["section_dict", "case_to_dict", "dumps_case", "dump_case", "ALWAYS_WRITTEN"]
 
@@ -36,9 +36,11 @@ def _defaults(cls):
 ALWAYS_WRITTEN = {"installation": ("buckling_supports", "speed_supports", "convention", "form")}
 
 
-def section_dict(obj, name, system, keep_all=False):
+def section_dict(obj, name, system, keep_all=False, written=None):
     """The table ``name`` of a case file for ``obj``, its quantities in ``system``'s units
-    (what differs from the defaults, or every field with ``keep_all``)."""
+    (what differs from the defaults, or every field with ``keep_all``). ``written``: the
+    table as the case file wrote it (:func:`~leadscrew.cases.written_tables`); a value that
+    reads back as exactly the field's is given as written ('100 um' stays '100 um')."""
     schema = SCHEMA[name]
     defaults = _defaults(type(obj))
     shown = REQUIRED.get(name, ()) + ALWAYS_WRITTEN.get(name, ())
@@ -51,8 +53,35 @@ def section_dict(obj, name, system, keep_all=False):
                 and f.name not in shown:
             continue
         kind = schema[f.name]
-        out[f.name] = _dump_value(value, kind, system)
+        out[f.name] = _as_written(written, f.name, value, kind, system)
     return out
+
+
+def _reads_as(text, kind, value):
+    """Whether the case-file value ``text`` of a field of ``kind`` reads as exactly ``value``
+    (a per-phase external force phase by phase)."""
+    if kind == "external_force":
+        if isinstance(text, dict) or isinstance(value, dict):
+            return isinstance(text, dict) and isinstance(value, dict) and \
+                text.keys() == value.keys() and \
+                all(_reads_as(text[k], "force", value[k]) for k in text)
+        kind = "force"
+    try:
+        read = parse_quantity(text, kind) if kind in UNITS else plain_number(None, "", text)
+    except InputError:
+        return False
+    return not isinstance(value, bool) and isinstance(value, (int, float)) and read == value
+
+
+def _as_written(written, key, value, kind, system):
+    """The value of field ``key`` for the case file: as ``written`` (the field's table as the
+    file wrote it) has it where that reads back as exactly ``value``, else in ``system``'s
+    units. Only quantities and plain numbers: the other fields are written as they are."""
+    if written and key in written and (kind in UNITS or kind in ("external_force", "number")) \
+            and _reads_as(written[key], kind, value):
+        text = written[key]
+        return dict(text) if isinstance(text, dict) else text
+    return _dump_value(value, kind, system)
 
 
 def _dump_value(value, kind, system):
@@ -73,7 +102,20 @@ def _dump_value(value, kind, system):
 
 def case_to_dict(case):
     """The case as a plain dict of TOML values (strings "number unit" in the case's display
-    units, exact on reloading), the inverse of :func:`loads_case`."""
+    units, exact on reloading), the inverse of :func:`loads_case`. A value the case file wrote
+    (``case.text``) and that is unchanged is given as the file writes it: "100 um" stays
+    "100 um", not the "0.09999999999999999 mm" of its SI value in millimetres.
+
+    >>> from dataclasses import replace
+    >>> case = loads_case('name = "Z"\\nunits = "metric"\\n[axis]\\nmass = "80 kg"\\n[profile]\\n'
+    ...                   'stroke = "1 m"\\nspeed = "0.5 m/s"\\nramp_time = "0.1 s"\\n'
+    ...                   '[installation]\\nbuckling_length = "1.1 m"\\nspeed_span = "1.2 m"\\n'
+    ...                   '[requirements]\\naccuracy = "100 um"\\n')
+    >>> case_to_dict(case)["requirements"]["accuracy"]
+    '100 um'
+    >>> case_to_dict(replace(case, text=None))["requirements"]["accuracy"]
+    '0.09999999999999999 mm'
+    """
     out = {"name": case.name}
     if case.revision:
         out["revision"] = case.revision
@@ -85,28 +127,33 @@ def case_to_dict(case):
     if case.notes:
         out["notes"] = case.notes
 
-    def axis_dict(ax):
+    tables = written_tables(case)
+
+    def axis_dict(name, ax):
         d = {}
+        written = tables.get(name, {})
         for sec in ("axis", "profile", "installation", "motor", "requirements"):
             obj = getattr(ax, sec)
             if obj is None:
                 continue
-            d[sec] = section_dict(obj, sec, case.units)
+            d[sec] = section_dict(obj, sec, case.units, written=written.get(sec))
         if ax.screw is not None:
-            d["screw"] = section_dict(ax.screw, "screw", case.units)
+            d["screw"] = section_dict(ax.screw, "screw", case.units, written=written.get("screw"))
             d["screw"]["kind"] = ax.screw.kind
             d["screw"]["designation"] = ax.screw.designation
             for req in ("nominal_diameter", "root_diameter", "lead", "length"):
-                d["screw"][req] = format_quantity(getattr(ax.screw, req), "length", case.units)
-        sel = section_dict(ax.selection, "selection", case.units)
+                d["screw"][req] = _as_written(written.get("screw"), req, getattr(ax.screw, req),
+                                              "length", case.units)
+        sel = section_dict(ax.selection, "selection", case.units, written=written.get("selection"))
         if sel:
             d["selection"] = sel
         return d
 
     if case.machine:
-        out["axes"] = {n: axis_dict(a) for n, a in case.axes.items()}
+        out["axes"] = {n: axis_dict(n, a) for n, a in case.axes.items()}
     else:
-        out.update(axis_dict(case.axis()))
+        ax = case.axis()                       # the only one
+        out.update(axis_dict(next(iter(case.axes)), ax))
     return out
 
 

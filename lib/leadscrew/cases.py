@@ -68,7 +68,7 @@ from .quantities import (UNITS, CaseError, case_kind, format_quantity,  # noqa: 
 __all__ = ["CaseError", "UNITS", "parse_quantity", "Selection", "AxisCase", "Case",
            "load_case", "loads_case", "case_to_dict", "dump_case", "dumps_case",
            "CatalogueEntry", "catalogue", "catalogue_screws", "catalogue_screw", "example_cases",
-           "THREAD_FRICTION"]
+           "THREAD_FRICTION", "written_tables"]
 
 
 # --- the schema -------------------------------------------------------------------------------
@@ -566,6 +566,35 @@ def loads_case(text, source="<string>"):
     return Case(name=name, axes=axes, revision=str(raw.get("revision", "")), date=date,
                 units=units, quantity=quantity, notes=str(raw.get("notes", "")),
                 machine=machine, source=source, text=text)
+
+
+def written_tables(case):
+    """``{axis name: {table: {field: value as written}}}``: the tables of each axis as the case
+    file ``case.text`` writes them (a machine's axes with its [defaults] filled in, as
+    :func:`loads_case` reads them), so that a value can be shown back as it was written
+    ('100 um', not the '0.09999999999999999 mm' its SI value gives); ``{}`` for a case built
+    in Python.
+
+    >>> case = loads_case('name = "Z"\\n[axis]\\nmass = "80 kg"\\n[profile]\\nstroke = "1 m"\\n'
+    ...                   'speed = "0.5 m/s"\\nramp_time = "100 ms"\\n[installation]\\n'
+    ...                   'buckling_length = "1.1 m"\\nspeed_span = "1.2 m"\\n')
+    >>> written_tables(case)["main"]["profile"]
+    {'stroke': '1 m', 'speed': '0.5 m/s', 'ramp_time': '100 ms'}
+    """
+    if case.text is None:
+        return {}
+    try:
+        raw = tomllib.loads(case.text)
+    except tomllib.TOMLDecodeError:
+        return {}
+    if "axes" not in raw:
+        return {"main": {k: v for k, v in raw.items()
+                         if k in AXIS_TABLES and isinstance(v, dict)}}
+    defaults = raw.get("defaults", {})
+    if not isinstance(defaults, dict) or not isinstance(raw["axes"], dict):
+        return {}
+    return {name: _with_defaults(defaults, tables) for name, tables in raw["axes"].items()
+            if isinstance(tables, dict)}
 
 
 #: the largest case file read [bytes]: a real case is a few kB
