@@ -160,20 +160,19 @@ def _kinds(*rows):
     return {k.name: k for k in rows}
 
 
-_LENGTH = {"m": m, "mm": mm, "cm": 1e-2, "um": um, "micron": um, "in": inch, "inch": inch,
-           "ft": ft, "mil": 1e-3 * inch}
-
 #: The one table of unit kinds: ``{name: UnitKind}``, in the order of the workbook's Tables
 #: sheet. See :class:`UnitKind` for what each column means.
 KINDS = _kinds(
     UnitKind("ratio", "", ("", 1.0), ("", 1.0)),
     UnitKind("percent", "%", ("%", 0.01), ("%", 0.01)),
+    # a time of 1 µs
     UnitKind("time", "s", ("s", 1.0), ("s", 1.0), "time",
              {"s": s, "ms": ms, "min": 60.0, "h": h}, ("s", "s"), least_positive=1e-6),
-    # lives are given in hours, not seconds
+    # lives are given in hours, not seconds; 36 s of life is the least
     UnitKind("hours", "h", ("h", 1.0), ("h", 1.0), "hours", {"h": 1.0, "min": 1 / 60},
              ("h", "h"), least_positive=1e-2, words="time in hours"),
     UnitKind("revolutions", "rev", ("rev", 1.0), ("rev", 1.0)),
+    # a top speed of 1 mrad/s
     UnitKind("speed", "rad/s", ("rpm", rpm), ("rpm", rpm), "angular_speed",
              {"rpm": rpm, "rev/min": rpm, "r/min": rpm, "rad/s": 1.0, "rev/s": 2 * math.pi,
               "rps": 2 * math.pi}, ("rpm", "rpm"), least_positive=1e-3,
@@ -186,14 +185,15 @@ KINDS = _kinds(
              {"K": 1.0, "degC": 1.0, "C": 1.0, "degF": degF, "F": degF}, ("K", "degF")),
     # a quantity whose value is a word ('yes', 'physical')
     UnitKind("text", "", ("", 1.0), ("", 1.0)),
-    # cycles per second (a natural frequency, a servo bandwidth)
+    # cycles per second (a natural frequency, a servo bandwidth), 1 mHz the least
     UnitKind("frequency", "Hz", ("Hz", 1.0), ("Hz", 1.0), "frequency", {"Hz": 1.0, "kHz": 1e3},
              ("Hz", "Hz"), least_positive=1e-3),
     # work per cycle (the energy a drive takes back)
     UnitKind("energy", "J", ("J", 1.0), ("J", 1.0)),
-    # a length of 1e-300 m is a typing error too
-    UnitKind("length", "m", ("mm", mm), ("in", inch), "length", _LENGTH, ("mm", "in"),
-             least_positive=1e-6),
+    # 1 µm the least: a length of 1e-300 m is a typing error too
+    UnitKind("length", "m", ("mm", mm), ("in", inch), "length",
+             {"m": m, "mm": mm, "cm": 1e-2, "um": um, "micron": um, "in": inch, "inch": inch,
+              "ft": ft, "mil": 1e-3 * inch}, ("mm", "in"), least_positive=1e-6),
     UnitKind("long_length", "m", ("m", m), ("in", inch)),
     # 1 nm of accuracy or resolution
     UnitKind("small_length", "m", ("µm", um), ("in", inch), "length", least_positive=1e-9),

@@ -28,7 +28,6 @@ from ..supports import SUPPORT_CASES, convention_table, conventions
 from ..thrust import nut_materials
 from ..units import UNIT_SYSTEMS, unit_system
 
-#: unit kinds the unit systems do not know, with their (label, size): the DN value
 YELLOW = PatternFill("solid", fgColor="FFF9C4")
 GREY = PatternFill("solid", fgColor="EEEEEE")
 HEAD = PatternFill("solid", fgColor="1F4E79")
