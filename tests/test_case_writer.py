@@ -82,7 +82,9 @@ def test_a_fresh_case_writes_what_differs_from_the_defaults_and_how_the_screw_is
 def test_quantities_are_written_in_the_cases_display_units():
     case = loads_case(TEXT)
     assert case_to_dict(case)["axis"] == {"mass": "80 kg", "friction": 0.003}
-    inch = case_to_dict(replace(case, units="inch"))
+    # a value the file wrote is written back as written ("1 m"), in either unit system
+    assert case_to_dict(replace(case, units="inch"))["profile"]["stroke"] == "1 m"
+    inch = case_to_dict(fresh(replace(case, units="inch")))          # no file text to keep
     assert inch["profile"]["stroke"] == "39.37007874015748 in"       # 1 m / 0.0254 m
     number, unit = inch["axis"]["mass"].split()
     assert unit == "lb" and float(number) == pytest.approx(80 / 0.45359237, rel=1e-15)

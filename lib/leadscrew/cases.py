@@ -64,12 +64,12 @@ from .speed import DN_LIMIT
 # the unit parser and the catalogues live in their own modules; a case file's names for them
 from .catalogue import (THREAD_FRICTION, CatalogueEntry, catalogue,  # noqa: F401
                         catalogue_screw, catalogue_screws)
-from .quantities import (UNITS, CaseError, format_quantity, parse_quantity,  # noqa: F401
-                         plain_number)
+from .quantities import (UNITS, CaseError, case_kind, format_quantity,  # noqa: F401
+                         parse_quantity, plain_number)
 
 __all__ = ["CaseError", "UNITS", "parse_quantity", "Selection", "AxisCase", "Case",
            "load_case", "loads_case", "CatalogueEntry", "catalogue", "catalogue_screws",
-           "catalogue_screw", "example_cases", "THREAD_FRICTION"]
+           "catalogue_screw", "example_cases", "THREAD_FRICTION", "written_tables"]
 
 
 # --- the schema -------------------------------------------------------------------------------
@@ -86,10 +86,6 @@ def _choices(name):
     return schema.choices(_CHOICE_LISTS[name])
 
 
-#: unit kinds of the schema that the case files parse as another kind of the same dimension
-_PARSED_AS = {"small_length": "length", "speed": "angular_speed"}
-
-
 def _case_kind(f):
     """How a case file writes the schema field ``f``: a key of UNITS (a number with a unit),
     'number', 'int', 'text', 'supports', 'bool', 'choice' or 'external_force'."""
@@ -103,8 +99,7 @@ def _case_kind(f):
         return f.kind
     if f.whole:
         return "int"
-    kind = _PARSED_AS.get(f.kind, f.kind)
-    return kind if kind in UNITS else "number"
+    return case_kind(f.kind) or "number"      # 'small_length' is written as a 'length'
 
 
 # section -> {field: kind}: the sizing inputs from the one input schema (leadscrew.schema), and
@@ -573,6 +568,35 @@ def loads_case(text, source="<string>"):
     return Case(name=name, axes=axes, revision=str(raw.get("revision", "")), date=date,
                 units=units, quantity=quantity, notes=str(raw.get("notes", "")),
                 machine=machine, source=source, text=text)
+
+
+def written_tables(case):
+    """``{axis name: {table: {field: value as written}}}``: the tables of each axis as the case
+    file ``case.text`` writes them (a machine's axes with its [defaults] filled in, as
+    :func:`loads_case` reads them), so that a value can be shown back as it was written
+    ('100 um', not the '0.09999999999999999 mm' its SI value gives); ``{}`` for a case built
+    in Python.
+
+    >>> case = loads_case('name = "Z"\\n[axis]\\nmass = "80 kg"\\n[profile]\\nstroke = "1 m"\\n'
+    ...                   'speed = "0.5 m/s"\\nramp_time = "100 ms"\\n[installation]\\n'
+    ...                   'buckling_length = "1.1 m"\\nspeed_span = "1.2 m"\\n')
+    >>> written_tables(case)["main"]["profile"]
+    {'stroke': '1 m', 'speed': '0.5 m/s', 'ramp_time': '100 ms'}
+    """
+    if case.text is None:
+        return {}
+    try:
+        raw = tomllib.loads(case.text)
+    except tomllib.TOMLDecodeError:
+        return {}
+    if "axes" not in raw:
+        return {"main": {k: v for k, v in raw.items()
+                         if k in AXIS_TABLES and isinstance(v, dict)}}
+    defaults = raw.get("defaults", {})
+    if not isinstance(defaults, dict) or not isinstance(raw["axes"], dict):
+        return {}
+    return {name: _with_defaults(defaults, tables) for name, tables in raw["axes"].items()
+            if isinstance(tables, dict)}
 
 
 #: the largest case file read [bytes]: a real case is a few kB
