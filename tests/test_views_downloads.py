@@ -96,3 +96,26 @@ def test_a_case_from_what_the_export_takes(spec):
     assert str(again.date) == "2026-01-15" and not again.machine
     two = case_from_spec({"X": axes["main"], "Y": axes["main"]}, {})
     assert two.machine and set(two.axes) == {"X", "Y"} and two.name == "case"
+
+
+@pytest.mark.parametrize("trouble", ["folder is a file", "file exists"])
+def test_a_failed_export_names_no_server_folder(tmp_path, spec, trouble):
+    """What a failed export says on the page holds no path of the server: a system error
+    gives its reason and the file name, an existing file its name only."""
+    case, axes, meta = spec
+    blocker = tmp_path / "server-secret-folder"
+    if trouble == "folder is a file":
+        blocker.write_text("a file where the output folder should be")
+        folder = blocker / "out"
+    else:
+        folder = blocker
+        folder.mkdir()
+        (folder / "book.xlsx").write_bytes(b"")
+    control = ExportControl(lambda: (axes, meta, None), "book", folder=folder,
+                            case=lambda: case)
+    assert control.export() is None
+    assert control.error and "book.xlsx" in control.error
+    for shown in (control.error, control.status.value):
+        assert str(tmp_path) not in shown and "server-secret-folder" not in shown
+    if trouble == "folder is a file":
+        assert "could not be written (Not a directory)" in control.error

@@ -5,6 +5,7 @@ the review report)."""
 import base64
 import datetime
 import html
+import os
 import re
 from pathlib import Path
 
@@ -167,7 +168,16 @@ class ExportControl:
             action()
 
     def _fail(self, err):
-        self.error = str(err)
+        """Show ``err`` as the page's message, without the server's folders: the output
+        folder's path is written as 'the output folder', and a system error shows only its
+        reason and the file name (a visitor learns nothing of the server's file system)."""
+        if isinstance(err, OSError):
+            text = (f"{safe_filename(self.filename.value)}: could not be written "
+                    f"({err.strerror or type(err).__name__})")
+        else:
+            text = str(err)
+        folder = str(Path(self.folder.value).expanduser().absolute())
+        self.error = text.replace(folder + os.sep, "").replace(folder, "the output folder")
         self.status.value = message_html(html.escape(self.error))
         return None
 
