@@ -474,3 +474,21 @@ def test_a_change_the_file_cannot_take_is_written_afresh():
     text = dumps_case(changed)
     assert text != c.text and "[defaults" not in text
     assert getattr(loads_case(text).axes["X"].requirements, inherited[0]) is None
+
+
+def test_a_case_file_nested_thousands_deep_is_one_input_error():
+    """5,000 nested arrays (tomllib recurses once per level) are refused by name, not with
+    a RecursionError, wherever a case is read."""
+    text = 'name = "x"\nunits = "metric"\nbad = ' + "[" * 5000 + "]" * 5000 + "\n"
+    with pytest.raises(InputError, match="deep.toml: TOML: got arrays or tables nested"):
+        loads_case(text, source="deep.toml")
+
+
+@pytest.mark.parametrize("preload", ["1e-300 N", "0.5 N"])
+def test_a_preload_between_0_and_1_N_is_refused_naming_the_field(preload):
+    """A nut preload is none (0) or at least 1 N; 1e-300 N overflowed the export's lift-off
+    ratio (an OverflowError traceback)."""
+    text = (CASES / "vertical_axis.toml").read_text().replace('preload = "300 N"',
+                                                             f'preload = "{preload}"')
+    with pytest.raises(InputError, match=r"screw\.preload: got .*0, or at least 1"):
+        loads_case(text, source="v.toml").axis()

@@ -105,8 +105,13 @@ def test_unknown_groups_fields_and_lists_are_named():
 
 
 def test_the_smallest_positive_inputs_are_typing_errors_not_underflows():
-    """A positive input of each kind in MIN_POSITIVE refuses a value below the floor."""
-    for f in FIELDS:
-        if f.numeric and f.kind in schema.MIN_POSITIVE and f.low == schema.MIN_POSITIVE[f.kind]:
-            with pytest.raises(InputError):
-                f.check(schema.MIN_POSITIVE[f.kind] / 10)
+    """A positive input whose kind has a least positive value (the table of unit kinds)
+    refuses a value below that floor and takes the floor itself."""
+    floored = [f for f in FIELDS if f.numeric and schema.least_positive_of(f.kind) is not None
+               and f.low == schema.least_positive_of(f.kind)]
+    assert len(floored) >= 10
+    for f in floored:
+        floor = schema.least_positive_of(f.kind)
+        assert f.check(floor) == floor
+        with pytest.raises(InputError):
+            f.check(floor / 10)

@@ -513,12 +513,16 @@ def loads_case(text, source="<string>"):
     """A :class:`Case` from TOML text (see :func:`load_case`)."""
     try:
         raw = tomllib.loads(text)
+        _no_control_characters(source, raw)
     except tomllib.TOMLDecodeError as e:
         raise CaseError(source, "TOML", Shown("a syntax error"), f"{e}") from None
+    except RecursionError:           # thousands of nested arrays: tomllib recurses per level
+        raise CaseError(source, "TOML", Shown("arrays or tables nested too deep"),
+                        "must nest a few levels, as a case file does (a section, a table "
+                        "of phases, a list)") from None
     for key in raw:
         if key not in _TOP:
             raise _unknown(source, "(top level)", key, _TOP)
-    _no_control_characters(source, raw)
     name = raw.get("name")
     if not isinstance(name, str) or not name.strip():
         raise CaseError(source, "name", name if name is not None else Shown("nothing"),

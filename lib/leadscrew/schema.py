@@ -242,7 +242,8 @@ FIELDS = (
     _f("screw", "accuracy_grade", None, "accuracy class", "text", optional=True),
     _f("screw", "accuracy_standard", None, "accuracy standard", "text", optional=True),
     _f("screw", "backlash", "small_length", "backlash of the nut", "non_negative", high=0.01),
-    _f("screw", "preload", "force", "nut preload", "non_negative", high=1e7),
+    # a preload is 0 (none) or at least 1 N: 1e-300 N overflowed the lift-off ratio
+    _f("screw", "preload", "force", "nut preload", "non_negative", high=1e7, least_positive=1.0),
     _f("screw", "preload_method", None, "preload method", "choice", choices="preload_methods"),
     _f("screw", "nut_stiffness", "stiffness", "nut stiffness", optional=True, high=1e12),
     _f("screw", "inertia", "inertia", "screw inertia (blank: solid cylinder)", optional=True,
