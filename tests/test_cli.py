@@ -339,3 +339,20 @@ def test_the_script_and_python_m_both_run_cli_main():
     scripts = tomllib.loads(pyproject.read_text(encoding="utf-8"))["project"]["scripts"]
     assert scripts == {"leadscrew": "leadscrew.cli:main"}
     assert leadscrew.__main__.main is leadscrew.cli.main
+
+
+@pytest.mark.parametrize("sheet", ["Inputs", "X Inputs"])
+def test_import_of_a_workbook_without_its_inputs_sheet_is_one_line(tmp_path, sheet):
+    """A buyer who deleted the Inputs sheet (of a one-axis book, or one axis's of a machine)
+    gets one line naming the sheet, not a KeyError traceback, and no case file."""
+    from openpyxl import load_workbook
+    name = "machine_xyz.toml" if sheet.startswith("X ") else "thk_transfer.toml"
+    book, edited, out = tmp_path / "b.xlsx", tmp_path / "e.xlsx", tmp_path / "c.toml"
+    assert run("export", str(data_dir() / "cases" / name), "-o", str(book)).returncode == 0
+    wb = load_workbook(book)
+    del wb[sheet]
+    wb.save(edited)
+    r = run("import", str(edited), "-o", str(out))
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert r.stderr.count("\n") == 1 and f"'{sheet}', is missing from the workbook" in r.stderr
+    assert not out.exists()

@@ -94,16 +94,26 @@ def _clean_si(si, group, field, system):
     return si
 
 
+def _sheet(wb, title, why):
+    """Worksheet ``title`` of ``wb``, or an :class:`InputError` naming it (a workbook whose
+    sheet was deleted or renamed cannot be read back)."""
+    if title not in wb.sheetnames:
+        raise InputError("sheet", title, f"is missing from the workbook ({why}); keep the "
+                         "sheets the export wrote, or export the case again", unit="")
+    return wb[title]
+
+
 def _read_axes(wb):
     """``[(title, units name, selection text, objs)]`` of every axis of an open workbook."""
     dn = wb.defined_names["axes_list"]
     (sheet, ref), = dn.destinations
-    rows = list(wb[sheet][ref.replace("$", "")])
-    axes = [(r[0].value, r[1].value or "", wb[sheet].cell(r[0].row, 3).value) for r in rows]
+    tables = _sheet(wb, sheet, "it holds the list of axes")
+    rows = list(tables[ref.replace("$", "")])
+    axes = [(r[0].value, r[1].value or "", tables.cell(r[0].row, 3).value) for r in rows]
     kinds = {(g, f): kind for g, f, kind, *_ in INPUTS}
     out = []
     for title, prefix, selection in axes:
-        ws = wb[f"{prefix} Inputs" if prefix else "Inputs"]
+        ws = _sheet(wb, f"{prefix} Inputs" if prefix else "Inputs", "it holds the inputs")
         us = unit_system(ws["C3"].value)
         written = str(ws["D3"].value or "")
         if written.startswith("fixed at export") and f" in {us.name} units" not in written:
@@ -207,7 +217,9 @@ def _meta_of(wb):
     if "case_meta" not in wb.defined_names:
         return {}
     (sheet, ref), = wb.defined_names["case_meta"].destinations
-    return {r[0].value: r[1].value for r in wb[sheet][ref.replace("$", "")]}
+    return {r[0].value: r[1].value
+            for r in _sheet(wb, sheet, "it holds the case's name and revision")[
+                ref.replace("$", "")]}
 
 
 def read_case(path):
@@ -280,7 +292,7 @@ def _case_text_of(wb):
     if "case_text" not in wb.defined_names:
         return None
     (sheet, ref), = wb.defined_names["case_text"].destinations
-    cells = wb[sheet][ref.replace("$", "")]
+    cells = _sheet(wb, sheet, "it holds the case file's text")[ref.replace("$", "")]
     cells = cells if isinstance(cells, tuple) else ((cells,),)
     parts = [row[0].value for row in cells]
     if not all(isinstance(p, str) for p in parts):
