@@ -356,3 +356,16 @@ def test_import_of_a_workbook_without_its_inputs_sheet_is_one_line(tmp_path, she
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert r.stderr.count("\n") == 1 and f"'{sheet}', is missing from the workbook" in r.stderr
     assert not out.exists()
+
+
+def test_ctrl_c_in_select_ends_with_one_line(monkeypatch, capsys):
+    """Ctrl-C while the catalogue is screened: one line and the status 130 of SIGINT, not a
+    KeyboardInterrupt traceback."""
+    import leadscrew.cli as cli
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+    monkeypatch.setattr(cli, "_select", interrupted)
+    assert main(["select", str(CASES / "thk_transfer.toml")]) == 130
+    err = capsys.readouterr().err
+    assert err == "leadscrew select: interrupted\n"

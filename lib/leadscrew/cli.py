@@ -307,4 +307,7 @@ def main(argv=None):
         print(f"leadscrew {args.command}: {_os_error(e, getattr(args, 'output', None))}",
               file=sys.stderr)
         return 1
+    except KeyboardInterrupt:  # Ctrl-C: one line, and the shell's status for SIGINT
+        print(f"leadscrew {args.command}: interrupted", file=sys.stderr)
+        return 130
     return 0
