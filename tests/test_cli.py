@@ -369,3 +369,15 @@ def test_ctrl_c_in_select_ends_with_one_line(monkeypatch, capsys):
     assert main(["select", str(CASES / "thk_transfer.toml")]) == 130
     err = capsys.readouterr().err
     assert err == "leadscrew select: interrupted\n"
+
+
+@pytest.mark.parametrize("force", [[], ["--force"]])
+def test_an_output_below_a_regular_file_does_not_ask_for_force(tmp_path, force):
+    """-o below a file that is not a folder: the line says so, and never 'use --force'
+    (which cannot help, with or without it)."""
+    blocker = tmp_path / "regular"
+    blocker.write_text("")
+    r = run("export", CASES / "thk_transfer.toml", "-o", blocker / "x.xlsx", *force)
+    assert r.returncode == 2 and "--force" not in r.stderr
+    assert r.stderr == f"leadscrew export: {blocker}: is a file, not a folder, so " \
+        f"{blocker / 'x.xlsx'} cannot be written in it\n"

@@ -296,7 +296,16 @@ def main(argv=None):
         print(f"leadscrew {args.command}: {e}{hint}", file=sys.stderr)
         return 2
     except FileExistsError as e:
-        print(f"leadscrew {args.command}: {e} (use --force to overwrite)", file=sys.stderr)
+        target = getattr(args, "output", None)
+        blocker = getattr(e, "filename", None)
+        if target is not None and blocker is not None and not os.path.basename(
+                str(blocker)).startswith(".leadscrew-") and \
+                os.path.abspath(str(blocker)) != os.path.abspath(target):
+            # a file where a folder of -o should be: --force cannot help
+            print(f"leadscrew {args.command}: {blocker}: is a file, not a folder, so {target} "
+                  "cannot be written in it", file=sys.stderr)
+        else:
+            print(f"leadscrew {args.command}: {e} (use --force to overwrite)", file=sys.stderr)
         return 2
     except BrokenPipeError:
         # the reader went away (`report ... | head -1`): stop quietly, as other tools do
