@@ -24,8 +24,10 @@ app: $(STAMP)
 	$(BIN)/voila --no-browser --port=8866 --Voila.ip=127.0.0.1 notebooks/
 
 # Tests keep Jupyter, IPython and matplotlib configuration in a throw-away folder.
-# make test leaves out the tests that run a system program (mark `external`); make check runs
-# every test, and is what CI runs.
+# make test leaves out the tests that run a system program (mark `external`) and runs on every
+# core (pytest-xdist, one test file per worker); make check runs every test in one process (one
+# browser, one LibreOffice run per set of books, the server tests' timings undisturbed), and is
+# what CI runs.
 PYTEST = tmp=$$(mktemp -d) && \
 	JUPYTER_CONFIG_DIR=$$tmp/jupyter JUPYTER_DATA_DIR=$$tmp/jupyter-data \
 	JUPYTER_RUNTIME_DIR=$$tmp/jupyter-runtime IPYTHONDIR=$$tmp/ipython MPLCONFIGDIR=$$tmp/mpl \
@@ -33,7 +35,7 @@ PYTEST = tmp=$$(mktemp -d) && \
 	$(BIN)/python -m pytest
 
 test: $(STAMP)
-	@$(PYTEST) -m "not external" $(PYTEST_ARGS); status=$$?; rm -rf $$tmp; exit $$status
+	@$(PYTEST) -m "not external" -n auto --dist loadfile $(PYTEST_ARGS); status=$$?; rm -rf $$tmp; exit $$status
 
 check: $(STAMP)
 	@LEADSCREW_CHECK=1 $(PYTEST) $(PYTEST_ARGS); status=$$?; rm -rf $$tmp; exit $$status

@@ -364,6 +364,60 @@ def test_07_uploads_a_case_file(voila, page, tmp_path):
     assert control(settle(page), "stroke") == (7.5, "in")      # the case shown is unchanged
 
 
+#: markup that runs script if a page ever writes it as HTML (each sets window.__pwned)
+HOSTILE = {
+    "name": "Axis <img src=x onerror=__pwned=1> </style><script>__pwned=2</script>",
+    "axis": "<img src=x onerror=__pwned=3>",
+    "notes": "<svg onload=__pwned=4></svg>\r\n}body{background:url(http://127.0.0.9/css)}",
+    "revision": "\r\"}*{background:url(http://127.0.0.9/rev)}",
+}
+
+
+def _hostile_machine():
+    """machine_xyz.toml with markup, CSS and line breaks in every text a case holds."""
+    import json
+    text = (ROOT / "data/cases/machine_xyz.toml").read_text()
+    text = text.replace('name = "Gantry XYZ"', f"name = {json.dumps(HOSTILE['name'])}")
+    text = text.replace('revision = "B"', f"revision = {json.dumps(HOSTILE['revision'])}")
+    text = re.sub(r'(?m)^notes = ".*"$', lambda m: f"notes = {json.dumps(HOSTILE['notes'])}",
+                  text)
+    return text.replace("[axes.X.", f'[axes.{json.dumps(HOSTILE["axis"])}.')
+
+
+def test_hostile_text_in_an_uploaded_case_never_becomes_markup(voila, browser, page, tmp_path):
+    """A case whose name, axis name, notes and revision are HTML, script and CSS: 07 shows
+    them as text (no element made, no script run), and its review report opened in Chromium
+    runs nothing and fetches nothing."""
+    from leadscrew import review
+    from leadscrew.cases import loads_case
+    text = _hostile_machine()
+    case = loads_case(text, source="hostile.toml")
+    assert case.name == HOSTILE["name"] and HOSTILE["axis"] in case.axes
+    path = tmp_path / "hostile.toml"
+    path.write_text(text)
+    open_notebook(page, voila("07_sizing"))
+    choose_file(page, path)
+    status = page.locator(".ls-upload-status")
+    status.filter(has_text="opened hostile.toml").wait_for(timeout=60_000)
+    settle(page)
+    assert page.evaluate("() => window.__pwned") is None
+    assert page.locator("img[src='x'], svg[onload], script:not([src])").evaluate_all(
+        "els => els.filter(e => /__pwned/.test(e.outerHTML)).length") == 0
+    assert HOSTILE["axis"] in status.inner_text()                   # shown, as text
+    report = tmp_path / "report.html"
+    report.write_text(review.sizing_review(case), encoding="utf-8")
+    fetched = []
+    other = browser.new_page()
+    other.on("request", lambda r: fetched.append(r.url))
+    other.goto(report.as_uri())
+    other.emulate_media(media="print")
+    other.wait_for_timeout(500)
+    assert other.evaluate("() => window.__pwned") is None
+    assert [u for u in fetched if not u.startswith(("file:", "data:"))] == []
+    assert HOSTILE["axis"] in other.inner_text("body")
+    other.close()
+
+
 def test_the_review_report_prints_without_cut_off_tables(browser, tmp_path):
     """Chromium prints each report (07 and every lesson) on its paper size with nothing wider
     than the printed page and a readable size of text, in a few pages."""
