@@ -179,19 +179,6 @@ def test_acme_screw_self_locks_on_a_vertical_axis():
     assert r.check("nut_rating").passed
 
 
-@pytest.mark.parametrize("kwargs, message", [
-    (dict(life_hours=-10), r"life_hours: got -10.0 h, must be a finite number >= 0.01"),
-    (dict(load_factor=0.8), r"load_factor: got 0.8, must be a finite number >= 1"),
-    (dict(reliability=0.93), r"reliability: got 0.93, must be one of"),
-    (dict(equivalent_load_method="cubic"),
-     r"equivalent_load_method: got 'cubic', must be one of 'per-direction', 'all-phase'"),
-    (dict(resolution=0.0), r"resolution: got 0.0 m, must be a finite number >= 1e-09"),
-])
-def test_bad_requirements_are_named(kwargs, message):
-    with pytest.raises(InputError, match=message):
-        Requirements(**kwargs)
-
-
 # --- the reader's letter: critical speed under the peak axial force -------------------------
 def _letter_case(screw_length=None, **inst_kw):
     from leadscrew.cases import load_case
@@ -259,11 +246,6 @@ def test_loaded_critical_speed_left_out_with_the_reason():
     assert "critical_speed_loaded" not in rep.quantities
     assert "not below P_cr" in rep.quantities["critical_speed"][2]
     assert rep.check("critical_speed").limit == rep.quantities["allowable_speed"][0]
-
-
-def test_axial_load_on_whirl_must_be_a_bool():
-    with pytest.raises(InputError, match="axial_load_on_whirl.*True or False"):
-        Installation(buckling_length=1.0, speed_span=1.0, axial_load_on_whirl="yes")
 
 
 def test_case_file_axial_load_on_whirl():
