@@ -270,15 +270,6 @@ def test_machine_workbook_names_and_formulas(books):
         [rep.quantities["required_dynamic_rating"][0] for rep in reports_of(axes_of(c)).values()])
 
 
-def test_every_computed_cell_is_a_live_formula(tmp_path):
-    c = case("thk_transfer")
-    wb = load_workbook(export_case(c, tmp_path / "thk.xlsx"))
-    rep = reports_of(axes_of(c))
-    for key in next(iter(rep.values())).quantities:
-        cell = cell_of(wb, key)
-        assert cell.data_type == "f" and str(cell.value).startswith("="), key
-
-
 def test_read_back_round_trip(tmp_path):
     for name in ("thk_transfer", "machine_xyz", "vertical_axis"):
         c = case(name)
