@@ -11,6 +11,7 @@ Ca = 5400 N, fw = 1.5): buckling P1 = η2·d1⁴/La²·10⁴ with η2 = 20 (fixe
 speed N1 = λ2·d1/Lb²·10⁷ with λ2 = 15.1 (fixed-supported), life L = (Ca/(fw·Fm))³·10⁶.
 """
 
+import functools
 import re
 from dataclasses import replace
 
@@ -25,6 +26,12 @@ from leadscrew.units import rpm
 from test_export import case, cell_of
 
 _REF = re.compile(r"(?:'?(?P<sheet>[^'!]+)'?!)?(?P<ref>\$?[A-Z]+\$?\d+(?::\$?[A-Z]+\$?\d+)?)")
+
+
+@functools.lru_cache(maxsize=None)
+def _compiled(text):
+    """The formula ``text`` compiled (about 0.1-0.3 s each: once per text)."""
+    return formulas.Parser().ast(text)[1].compile()
 
 
 class Book:
@@ -60,7 +67,8 @@ class Book:
         return cells.value
 
     def evaluate_formula(self, text, sheet, **given):
-        func = formulas.Parser().ast(text)[1].compile()
+        """The value the formula ``text`` of a cell of ``sheet`` computes."""
+        func = _compiled(text)
         args = [given[i.lower()] if i.lower() in given else self._read(i, sheet)
                 for i in func.inputs]
         out = func(*args)
