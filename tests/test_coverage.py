@@ -41,7 +41,6 @@ WITHOUT_TESTS_YET = {
     "leadscrew.excel.candidates",
     "leadscrew.excel.catalogue",
     "leadscrew.excel.charts",
-    "leadscrew.excel.inputs",
     "leadscrew.excel.printing",
     "leadscrew.excel.purchasing",
     "leadscrew.excel.readback",

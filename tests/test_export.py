@@ -212,45 +212,6 @@ def test_changed_inputs_recalculate_like_the_library(tmp_path):
 
 
 @pytest.mark.external
-def test_the_unit_system_is_fixed_not_silently_reinterpreted(tmp_path):
-    """Changing the units cell would read every number in the other system (80 kg as 80 lb):
-    the cell allows only the system written, with a message, and read-back refuses an edit."""
-    c = case("article_acme")
-    path = export_case(c, tmp_path / "acme.xlsx")
-    wb = load_workbook(path)
-    cell = cell_of(wb, "units")
-    rules = [dv for dv in cell.parent.data_validations.dataValidation
-             if cell.coordinate in dv.sqref]
-    assert len(rules) == 1 and rules[0].formula1 == f'"{c.units}"'
-    assert rules[0].showErrorMessage and "Export the case again" in rules[0].error
-    cell.value = "metric" if c.units == "inch" else "inch"
-    edited = tmp_path / "other-units.xlsx"
-    wb.save(edited)
-    with pytest.raises(InputError, match=r"Inputs!C3 \(units\).*must stay the unit system"):
-        read_inputs(edited)
-
-
-def test_numeric_inputs_carry_their_schema_limits(tmp_path):
-    """A mass of -80 kg, a text in a number cell: refused by the cell's validation, whose
-    limits are the schema's in display units."""
-    c = case("thk_transfer")
-    wb = load_workbook(export_case(c, tmp_path / "thk.xlsx"))
-    ws = wb["Inputs"]
-    rules = {}
-    for dv in ws.data_validations.dataValidation:
-        for rng in dv.sqref.ranges:
-            rules[rng.coord] = dv
-    row = next(r[0].row for r in ws.iter_rows(min_row=6) if r[6].value == "axis.mass")
-    dv = rules[f"C{row}"]
-    assert dv.type == "decimal" and dv.showErrorMessage and dv.errorStyle == "stop"
-    assert float(dv.formula1) > 0 and float(dv.formula2) == pytest.approx(1e6)
-    row = next(r[0].row for r in ws.iter_rows(min_row=6) if r[6].value == "screw.starts")
-    assert rules[f"C{row}"].type == "whole"
-    row = next(r[0].row for r in ws.iter_rows(min_row=6) if r[6].value == "profile.stroke")
-    assert float(rules[f"C{row}"].formula2) == pytest.approx(30_000)      # 30 m in mm
-
-
-@pytest.mark.external
 def test_machine_workbook_names_and_formulas(books):
     c = case("machine_xyz")
     wb = load_workbook(books.path("machine_xyz"))
