@@ -43,8 +43,6 @@ WITHOUT_TESTS_YET = {
     "leadscrew.excel.charts",
     "leadscrew.excel.printing",
     "leadscrew.excel.purchasing",
-    "leadscrew.excel.readback",
-    "leadscrew.excel.write",
     "leadscrew.views.accuracy",
     "leadscrew.views.backlash",
     "leadscrew.views.base",

@@ -15,7 +15,7 @@ from openpyxl import load_workbook
 
 from conftest import needs_program
 from leadscrew.case_writer import dump_case
-from leadscrew.cases import load_case, loads_case
+from leadscrew.cases import load_case
 from leadscrew.data import data_dir
 from leadscrew.errors import InputError
 from leadscrew.export import (export_axes, export_case, read_case,
@@ -231,80 +231,6 @@ def test_machine_workbook_names_and_formulas(books):
         [rep.quantities["required_dynamic_rating"][0] for rep in reports_of(axes_of(c)).values()])
 
 
-def test_read_back_round_trip(tmp_path):
-    for name in ("thk_transfer", "machine_xyz", "vertical_axis"):
-        c = case(name)
-        path = export_case(c, tmp_path / f"{name}.xlsx")
-        back = read_inputs(path)
-        assert list(back) == list(c.axes)
-        for axis_name, objs in back.items():
-            a = c.axes[axis_name]
-            new = size_axis(*objs)
-            old = size_axis(a.axis, a.profile, a.screw, a.installation, a.motor,
-                            a.requirements)
-            for key, (value, kind, text) in old.quantities.items():
-                if isinstance(value, str):
-                    assert new.quantities[key][0] == value
-                else:
-                    assert new.quantities[key][0] == pytest.approx(value, rel=1e-12), key
-
-
-def test_text_from_a_case_is_never_a_formula(tmp_path):
-    c = case("thk_transfer")
-    (name, a), = c.axes.items()
-    evil = replace(a.screw, designation="=HYPERLINK(\"http://x\",\"y\")")
-    axes = {"+cmd|' /C calc'!A0": (a.axis, a.profile, evil, a.installation, a.motor,
-                                   a.requirements)}
-    meta = dict(name="-2+3", revision="@SUM(A1)", date="=NOW()", units="metric",
-                notes="=1+1", machine=True)
-    path = export_axes(tmp_path / "evil.xlsx", axes, meta)
-    wb = load_workbook(path)
-    texts = [cell for ws in wb for row in ws.iter_rows() for cell in row
-             if isinstance(cell.value, str) and cell.value in (
-                 evil.designation, "-2+3", "@SUM(A1)", "=NOW()", "=1+1",
-                 "+cmd|' /C calc'!A0")]
-    assert {t.value for t in texts} >= {evil.designation, "-2+3", "@SUM(A1)", "=NOW()",
-                                        "=1+1", "+cmd|' /C calc'!A0"}
-    for t in texts:
-        assert t.data_type == "s", t.coordinate
-
-
-def test_refuses_to_overwrite_and_writes_atomically(tmp_path):
-    c = case("article_acme")
-    target = tmp_path / "book.xlsx"
-    target.write_text("keep me")
-    with pytest.raises(InputError, match="book.xlsx.*already exists"):
-        export_case(c, target)
-    assert target.read_text() == "keep me"
-    export_case(c, target, overwrite=True)
-    assert load_workbook(target)["Inputs"]
-    # the temporary file's private mode is not kept: the workbook is as readable as any file
-    umask = os.umask(0)
-    os.umask(umask)
-    assert os.stat(target).st_mode & 0o777 == 0o666 & ~umask
-    # bad input: an error, no file, no temporary file left behind
-    bad = tmp_path / "bad.xlsx"
-    (n, a), = c.axes.items()
-    with pytest.raises(InputError, match="unit_system.*furlongs"):
-        export_axes(bad, axes_of(c), dict(units="furlongs"))
-    with pytest.raises(InputError, match="screw"):
-        export_axes(bad, {n: (a.axis, a.profile, None, a.installation, a.motor,
-                              a.requirements)})
-    assert not bad.exists()
-    assert sorted(os.listdir(tmp_path)) == ["book.xlsx"]
-
-
-def test_failure_while_saving_leaves_nothing(tmp_path, monkeypatch):
-    from openpyxl.workbook.workbook import Workbook
-    def boom(self, filename):
-        Path(filename).write_bytes(b"half")
-        raise OSError("disk full")
-    monkeypatch.setattr(Workbook, "save", boom)
-    with pytest.raises(OSError, match="disk full"):
-        export_case(case("article_acme"), tmp_path / "x.xlsx")
-    assert os.listdir(tmp_path) == []
-
-
 def test_candidates_and_purchasing(tmp_path):
     c = case("thk_transfer")
     cands = [{"designation": "=EVIL()", "lead [mm]": 40.0, "margin": 0.5},
@@ -353,29 +279,6 @@ def test_read_case_of_an_edited_workbook_reloads_as_the_recalculated_book(tmp_pa
     reports = {n: again.report(n) for n in again.axes}
     out = load_workbook(recalc(tmp_path, edited)[0], data_only=True)
     assert compare(out, reports) >= 40
-
-
-def test_read_case_of_a_machine_keeps_every_axis(tmp_path):
-    c = case("machine_xyz")
-    back = read_case(export_case(c, tmp_path / "xyz.xlsx"))
-    assert back.machine and list(back.axes) == list(c.axes)
-    again = load_case(dump_case(back, tmp_path / "xyz.toml"))
-    for n, a in c.axes.items():
-        old, new = a.report(), again.axes[n].report()
-        for key, (value, kind, text) in old.quantities.items():
-            got = new.quantities[key][0]
-            assert got == value if isinstance(value, str) else \
-                got == pytest.approx(value, rel=1e-12), (n, key)
-
-
-def test_read_case_refuses_other_files(tmp_path):
-    other = tmp_path / "other.xlsx"
-    from openpyxl import Workbook
-    Workbook().save(other)
-    with pytest.raises(InputError, match="not a leadscrew sizing workbook"):
-        read_case(other)
-    with pytest.raises(InputError, match="must be an existing workbook"):
-        read_case(tmp_path / "none.xlsx")
 
 
 def _held_axes():
@@ -467,44 +370,6 @@ def test_accuracy_budget_is_live_for_every_class_and_band(tmp_path):
 
 
 @pytest.mark.external
-def test_read_case_keeps_a_ramp_time_as_a_ramp_time(tmp_path):
-    """The Inputs sheet has the ramp time as an input next to the acceleration: the case's
-    own one is filled in, read_case gives it back, and editing it recalculates the book."""
-    c = case("thk_transfer")
-    given = c.axis().profile
-    assert given.ramp_time is not None and given.acceleration is None
-    path = export_case(c, tmp_path / "thk.xlsx")
-    back = read_case(path)
-    assert back.axis().profile == given
-    profile_table = dump_case(back, tmp_path / "back.toml").read_text().split("[profile]")[1]
-    profile_table = profile_table.split("\n[")[0]
-    keys = [line.split("=")[0].strip() for line in profile_table.splitlines() if "=" in line]
-    assert 'ramp_time = "0.15 s"' in profile_table and "acceleration" not in keys
-    # a case that gives the acceleration keeps the acceleration
-    v = case("vertical_axis")
-    assert read_case(export_case(v, tmp_path / "v.xlsx")).axis().profile == v.axis().profile
-    # edit the ramp time: the book recalculates like the library on the case read back
-    wb = load_workbook(path)
-    assert cell_of(wb, "profile_acceleration").parent.cell(
-        cell_of(wb, "profile_acceleration").row, 3).value is None
-    set_input(wb, "profile_ramp_time", 0.2)                   # s
-    edited = tmp_path / "edited.xlsx"
-    wb.save(edited)
-    again = read_case(edited)
-    assert again.axis().profile.ramp_time == pytest.approx(0.2)
-    assert again.axis().profile.acceleration is None
-    reports = {n: again.report(n) for n in again.axes}
-    out = load_workbook(recalc(tmp_path, edited)[0], data_only=True)
-    assert compare(out, reports) >= 40
-    assert cell_of(out, "move_ramp_time").value == pytest.approx(0.2, rel=1e-9)
-    # both given: the read-back says which to drop
-    set_input(wb, "profile_acceleration", 5000)               # mm/s²
-    wb.save(edited)
-    with pytest.raises(InputError, match="give exactly one of acceleration or ramp_time"):
-        read_case(edited)
-
-
-@pytest.mark.external
 def test_critical_speed_under_axial_load_is_live(tmp_path):
     """The reader's letter in the book: P_cr of the speed span, N_c under the peak force and
     the critical-speed limit follow the yes/no input, the supports and the span like the
@@ -551,37 +416,6 @@ def test_critical_speed_under_axial_load_is_live(tmp_path):
     wb.save(paths[0])
     with pytest.raises(InputError, match="must be 'yes' or 'no'"):
         read_case(paths[0])
-
-
-@pytest.mark.external
-def test_read_case_keeps_cycles_per_hour(tmp_path):
-    """The Inputs sheet has cycles per hour as an optional input next to the dwell: a profile
-    given by its cycle rate comes back as that rate (not as the dwell it leaves), and editing
-    it recalculates the book like the library."""
-    c = case("thk_transfer")
-    ax = c.axis()
-    given = replace(ax.profile, dwell=0.0, cycles_per_hour=600)
-    rated = replace(c, axes={next(iter(c.axes)): replace(ax, profile=given)})
-    path = export_case(rated, tmp_path / "rated.xlsx")
-    back = read_case(path)
-    assert back.axis().profile == given
-    profile_table = dump_case(back, tmp_path / "back.toml").read_text().split("[profile]")[1]
-    profile_table = profile_table.split("\n[")[0]
-    assert "cycles_per_hour = 600" in profile_table and "dwell" not in profile_table
-    # a case that gives the dwell keeps the dwell, and no rate
-    assert read_case(export_case(c, tmp_path / "thk.xlsx")).axis().profile == ax.profile
-    wb = load_workbook(path)
-    set_input(wb, "profile_cycles_per_hour", 900)
-    edited = tmp_path / "edited.xlsx"
-    wb.save(edited)
-    again = read_case(edited)
-    assert again.axis().profile.cycles_per_hour == pytest.approx(900)
-    reports = {n: again.report(n) for n in again.axes}
-    out = load_workbook(recalc(tmp_path, edited)[0], data_only=True)
-    assert compare(out, reports) >= 40
-    assert cell_of(out, "move_dwell").value == pytest.approx(
-        again.axis().profile.dwell_time, rel=1e-9)
-    assert cell_of(out, "cycle_time").value == pytest.approx(4.0, rel=1e-9)   # 3600 s / 900
 
 
 @pytest.mark.external
@@ -795,39 +629,6 @@ def test_a_failing_axis_is_not_ready_to_buy_in_both_engines(tmp_path):
         assert book["Purchasing"]["A4"].value.startswith("NOT READY TO BUY"), engine
 
 
-def test_concurrent_exports_to_one_new_file_one_wins_and_killed_exports_are_cleaned(tmp_path):
-    """Two writers race for one new file without --force: exactly one succeeds, the other gets
-    an InputError; a temporary file a killed export left behind is removed by the next
-    export, one of a live process is not."""
-    import threading
-    c = case("teaching")
-    target = tmp_path / "race.xlsx"
-    results = []
-    barrier = threading.Barrier(2)
-
-    def write():
-        barrier.wait()
-        try:
-            results.append(export_case(c, target))
-        except InputError as err:
-            results.append(err)
-    threads = [threading.Thread(target=write) for _ in range(2)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    assert sum(isinstance(r, InputError) for r in results) == 1, results
-    assert load_workbook(target)["Inputs"] is not None
-    dead = tmp_path / ".leadscrew-999999999-abc.xlsx"       # no such process
-    live = tmp_path / f".leadscrew-{os.getpid()}-xyz.xlsx"  # this one is alive
-    dead.write_bytes(b"partial")
-    live.write_bytes(b"partial")
-    export_case(c, tmp_path / "next.xlsx")
-    assert not dead.exists() and live.exists()
-    leftovers = [p.name for p in tmp_path.iterdir() if p.name.startswith(".leadscrew-")]
-    assert leftovers == [live.name]
-
-
 @pytest.mark.external
 def test_a_tampered_workbook_is_refused_naming_the_cell_never_read_differently(tmp_path):
     """Each Inputs cell of an exported workbook set to a value it must not hold: read-back
@@ -945,37 +746,6 @@ def test_stored_values_equal_the_libreoffice_recalculation(books, name):
              if not same(mine[sheet][ref].value, theirs[sheet][ref].value)]
     assert not wrong, wrong[:10]
     assert len(cells) > 500
-
-
-def test_axis_names_that_differ_only_in_case_are_refused(tmp_path):
-    """Sheet and defined names ignore case, so axes 'x' and 'X' would share cells: the case
-    file is refused naming the file and both axes, and so is such a dict given to the export."""
-    from leadscrew.cases import CaseError
-    text = (CASES / "machine_xyz.toml").read_text()
-    path = tmp_path / "clash.toml"
-    path.write_text(text.replace("[axes.Y.", "[axes.x."))
-    with pytest.raises(CaseError) as err:
-        load_case(path)
-    message = str(err.value)
-    assert "clash.toml" in message and "[axes.x]" in message and "[axes.X]" in message
-    assert "case" in message
-    c = case("machine_xyz")
-    design = c.axes["X"].design
-    with pytest.raises(InputError, match="twice"):
-        export_axes(tmp_path / "clash.xlsx", {"x": design, "X": design})
-    assert not (tmp_path / "clash.xlsx").exists()
-
-
-def test_an_axis_name_fits_its_sheet_names(tmp_path):
-    """An axis name of 19 characters gives the sheet 'name Calculation' of 31, Excel's
-    longest; one of 20 is refused before anything is written."""
-    design = case("machine_xyz").axes["X"].design
-    long = "A" * 19
-    wb = load_workbook(export_axes(tmp_path / "long.xlsx", {long: design, "B": design}))
-    assert f"{long} Calculation" in wb.sheetnames and len(f"{long} Calculation") == 31
-    with pytest.raises(InputError, match="19 characters"):
-        export_axes(tmp_path / "longer.xlsx", {long + "A": design, "B": design})
-    assert not (tmp_path / "longer.xlsx").exists()
 
 
 # ---------------------------------------------------------------------------------- print
@@ -1134,30 +904,6 @@ def test_the_workbook_prints_in_a_few_clean_pages(tmp_path, name):
     assert not bad, bad[:10]
 
 
-@pytest.mark.parametrize("name", ALL_CASES)
-def test_read_back_gives_clean_numbers_and_keeps_defaults(tmp_path, name):
-    """A workbook read back and saved as a case file says what the case said: 3000 rpm (not
-    2999.999999999997 rpm), 0.02 mm, no number longer than 15 significant digits; a field at
-    its default stays the default (not written out as if changed); name, revision, notes and
-    quantity kept."""
-    import re
-    from leadscrew.case_writer import dumps_case
-    c = case(name)
-    back = read_case(export_case(c, tmp_path / f"{name}.xlsx"))
-    text = dumps_case(back)
-    digits = [m for m in re.findall(r'"(-?[0-9.]+(?:e[-+]?\d+)?) ', text)
-              if len(m.split("e")[0].replace("-", "").replace(".", "").lstrip("0")) > 15]
-    assert not digits, digits
-    original = dumps_case(c)
-    keys = lambda t: {line.split(" = ")[0] for line in t.splitlines() if " = " in line}  # noqa
-    assert keys(text) == keys(original)                  # no default written out as changed
-    for line in original.splitlines():
-        if "rpm" in line or line.startswith(("stroke", "mass", "lead =")):
-            assert line in text.splitlines(), line
-    assert (back.name, back.revision, back.notes, back.quantity) == \
-        (c.name, c.revision, c.notes, c.quantity)
-
-
 def test_purchasing_states_the_rating_basis_and_the_required_ca_on_it(tmp_path):
     """A ball screw rated per 10^6 inches of travel: the Purchasing sheet says so, and asks
     for the required Ca on that basis (the sizing's ISO value converted back,
@@ -1223,25 +969,3 @@ def test_the_old_module_name_gives_every_public_name():
     assert {"export_axes", "export_case", "read_inputs", "read_case", "INPUTS",
             "build_workbook", "PURCHASE_FIELDS"} <= set(leadscrew.export.__all__)
 
-
-def test_reading_a_workbook_back_keeps_the_case_files_comments_and_defaults(tmp_path):
-    """The export keeps the case file's text (hidden Tables sheet); a workbook read back and
-    written as a case file is that file with the edited values on their lines: its comments
-    and [defaults] stay, an unedited workbook gives the file byte for byte."""
-    from leadscrew.case_writer import dumps_case
-    for name in ("thk_transfer", "machine_xyz"):
-        c = case(name)
-        path = export_case(c, tmp_path / f"{name}.xlsx")
-        assert dumps_case(read_case(path)) == c.text
-        wb = load_workbook(path)
-        ws = [w for w in wb.worksheets if w.title.endswith("Inputs")][0]
-        row = next(r for r in ws.iter_rows(min_row=6) if r[6].value == "axis.mass")
-        row[2].value = row[2].value * 2
-        wb.save(tmp_path / "edited.xlsx")
-        back = read_case(tmp_path / "edited.xlsx")
-        text = dumps_case(back)
-        assert text.count("#") == c.text.count("#") and ("[defaults" in text) == c.machine
-        first = next(iter(c.axes))
-        assert loads_case(text).axes[first].axis.mass == pytest.approx(
-            2 * c.axes[first].axis.mass)
-        assert len(text.splitlines()) == len(c.text.splitlines())    # one line changed
