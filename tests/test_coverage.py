@@ -42,7 +42,6 @@ WITHOUT_TESTS_YET = {
     "leadscrew.excel.catalogue",
     "leadscrew.excel.charts",
     "leadscrew.excel.printing",
-    "leadscrew.excel.purchasing",
     "leadscrew.views.accuracy",
     "leadscrew.views.backlash",
     "leadscrew.views.base",
