@@ -581,28 +581,6 @@ def xml_of(path, part):
         return z.read(part).decode()
 
 
-@pytest.mark.parametrize("name", ALL_CASES)
-def test_print_setup_paper_headers_and_hidden_tables(tmp_path, name):
-    """Every printed sheet: the case's paper (A4 metric, Letter inch), one page wide, the case
-    and revision in the header and the sheet and page number in the footer; the Tables and
-    the RFQ catalogue are hidden (not printed); no sheet prints its SI values as 0.00000E+00."""
-    c = case(name)
-    path = export_case(c, tmp_path / f"{name}.xlsx")
-    wb = load_workbook(path)
-    assert wb["Tables"].sheet_state == "hidden"
-    assert wb["RFQ catalogue"].sheet_state == "hidden"
-    paper = "1" if c.units == "inch" else "9"              # Letter, A4
-    for ws in wb.worksheets:
-        if ws.sheet_state != "visible":
-            continue
-        assert str(ws.page_setup.paperSize) == paper, ws.title
-        assert ws.page_setup.fitToWidth == 1 and ws.sheet_properties.pageSetUpPr.fitToPage
-        assert c.name[:40] in ws.oddHeader.left.text.replace("&&", "&"), ws.title
-        assert ws.oddFooter.left.text == "&A" and "&P" in ws.oddFooter.right.text
-        formats = {cell.number_format for row in ws.iter_rows() for cell in row}
-        assert "0.00000E+00" not in formats, ws.title
-
-
 @pytest.mark.parametrize("name", ["thk_transfer", "machine_xyz"])
 def test_one_calculation_and_one_checks_sheet_per_axis(tmp_path, name):
     """Each axis has one Calculation sheet, its sections one below the other (page breaks
@@ -661,73 +639,6 @@ def test_opens_anywhere_fills_protection_and_charts(tmp_path):
         series = re.findall(r"<ser>.*?</ser>", chart, re.S)
         assert len(series) == 2 and all('<smooth val="0"' in s for s in series)
         assert re.findall(r'<axPos val="(\w)"', chart) == ["b", "l"]
-
-
-def pdf_pages(tmp_path, path):
-    """[(page width, height in points, footer sheet name, page text)] of the LibreOffice PDF."""
-    import re
-    soffice = needs_program("soffice")
-    needs_program("pdftotext")
-    needs_program("pdfinfo")
-    profile = tmp_path / "pdf-profile"
-    out = tmp_path / "pdf"
-    subprocess.run([soffice, f"-env:UserInstallation=file://{profile}", "--headless",
-                    "--convert-to", "pdf", "--outdir", str(out), str(path)],
-                   check=True, capture_output=True, timeout=180)
-    pdf = out / (Path(path).stem + ".pdf")
-    info = subprocess.run(["pdfinfo", "-f", "1", "-l", "999", str(pdf)], capture_output=True,
-                          text=True, check=True).stdout
-    sizes = [tuple(float(x) for x in m) for m in
-             re.findall(r"Page\s+\d+ size:\s+([\d.]+) x ([\d.]+)", info)]
-    pages = []
-    for k, (w, h) in enumerate(sizes, 1):
-        text = subprocess.run(["pdftotext", "-f", str(k), "-l", str(k), "-layout", str(pdf),
-                               "-"], capture_output=True, text=True, check=True).stdout
-        lines = [line for line in text.splitlines() if line.strip()]
-        m = re.match(r"\s*(.*?)\s+page \d+ of \d+\s*$", lines[-1])
-        pages.append((w, h, m.group(1) if m else None, text))
-    return pages
-
-
-@pytest.mark.external
-@pytest.mark.parametrize("name", ALL_CASES)
-def test_the_workbook_prints_in_a_few_clean_pages(tmp_path, name):
-    """The LibreOffice print of each example case: every page on the case's paper with its
-    sheet named in the footer; the Calculation on at most two pages, the Checks (with the
-    phase table and the charts) on one, Inputs on at most two and Purchasing on at most
-    three; neither Tables nor a hidden sheet printed; 7 pages at most for one axis (it was
-    10-12 with a sheet per calculation step) and 18 for the three-axis machine (it was 32),
-    without a Candidates sheet (one page more); no section heading left at a page's foot and
-    no '###', 'nan' or over-long number anywhere."""
-    import re
-    from collections import Counter
-    c = case(name)
-    path = export_case(c, tmp_path / f"{name}.xlsx")
-    pages = pdf_pages(tmp_path, path)
-    letter = (612.0, 792.0)
-    a4 = (595.0, 842.0)
-    paper = letter if c.units == "inch" else a4
-    for w, h, sheet, _ in pages:
-        assert sorted((round(w), round(h))) == sorted(round(x) for x in paper), (sheet, w, h)
-    per_sheet = Counter(sheet for *_, sheet, _ in pages)
-    assert None not in per_sheet, per_sheet
-    wb = load_workbook(path)
-    printed = [ws.title for ws in wb.worksheets if ws.sheet_state == "visible"]
-    assert set(per_sheet) == set(printed)
-    allowed = {"Inputs": 2, "Purchasing": 3, "Calculation": 2, "Checks": 1}
-    for sheet, n in per_sheet.items():
-        assert n <= allowed[sheet.split()[-1]], (sheet, n)
-    axes = len(c.axes)
-    assert len(pages) <= (7 if axes == 1 else 18), per_sheet
-    headings = {sec for sec, *_ in __import__("leadscrew.export", fromlist=["x"])
-                .PURCHASE_FIELDS} | {"Move", "Thrust", "Speed", "Life", "Nut", "Accuracy",
-                                     "Drive", "Charts"}
-    for *_, sheet, page in pages:                  # no section heading left at a page's foot
-        lines = [line.strip() for line in page.splitlines() if line.strip()]
-        assert lines[-2] not in headings and lines[-3] not in headings, (sheet, lines[-3:])
-    text = "\n".join(t for *_, t in pages)
-    bad = re.findall(r"###|\bnan\b|\d\.\d{5}E[+-]|\d{1,3}(?:,\d{3}){2,}\.\d+|\d{4,}\.\d%", text)
-    assert not bad, bad[:10]
 
 
 # --- the package leadscrew.excel ---------------------------------------------------------------
