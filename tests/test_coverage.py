@@ -44,7 +44,6 @@ WITHOUT_TESTS_YET = {
     "leadscrew.views.backlash",
     "leadscrew.views.base",
     "leadscrew.views.controls",
-    "leadscrew.views.letter",
     "leadscrew.views.resolution",
     "leadscrew.views.schematic",
     "leadscrew.views.sizing",

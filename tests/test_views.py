@@ -257,16 +257,6 @@ def test_resolution_view_matches_lead_tradeoff():
     assert px[0] == pytest.approx(0.5) and py[0] == pytest.approx(t.max_force[0] / lbf)
 
 
-def test_readers_letter_view_and_buckled_column_message():
-    v = views.ReadersLetterView()
-    r = v.result
-    assert r["w"] == pytest.approx(speed.critical_speed_under_axial_load(r["w0"], 500 * lbf,
-                                                                         r["pcr"]))
-    v.controls["axial_force"].value = 1.5 * r["pcr"]
-    assert v.error and "buckling load" in v.error
-    assert v.result is r
-
-
 def test_views_package_imports_no_pyplot():
     from pathlib import Path
     files = sorted(Path(views.__file__).parent.glob("*.py"))
