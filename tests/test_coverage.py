@@ -38,23 +38,12 @@ EXEMPT = {
 #: shrinks (test_every_exemption_is_a_module_without_a_test_file fails for one that has gained
 #: its file); they are tested elsewhere meanwhile (test_export.py, test_views.py, ...)
 WITHOUT_TESTS_YET = {
-    "leadscrew.inputs",
-    "leadscrew.results",
-    "leadscrew.excel.calculation",
-    "leadscrew.excel.candidates",
     "leadscrew.excel.catalogue",
     "leadscrew.excel.charts",
-    "leadscrew.excel.checks",
-    "leadscrew.excel.inputs",
-    "leadscrew.excel.printing",
-    "leadscrew.excel.purchasing",
-    "leadscrew.excel.readback",
-    "leadscrew.excel.write",
     "leadscrew.views.accuracy",
     "leadscrew.views.backlash",
     "leadscrew.views.base",
     "leadscrew.views.controls",
-    "leadscrew.views.letter",
     "leadscrew.views.resolution",
     "leadscrew.views.schematic",
     "leadscrew.views.sizing",

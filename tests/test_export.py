@@ -15,7 +15,7 @@ from openpyxl import load_workbook
 
 from conftest import needs_program
 from leadscrew.case_writer import dump_case
-from leadscrew.cases import load_case, loads_case
+from leadscrew.cases import load_case
 from leadscrew.data import data_dir
 from leadscrew.errors import InputError
 from leadscrew.export import (export_axes, export_case, read_case,
@@ -212,45 +212,6 @@ def test_changed_inputs_recalculate_like_the_library(tmp_path):
 
 
 @pytest.mark.external
-def test_the_unit_system_is_fixed_not_silently_reinterpreted(tmp_path):
-    """Changing the units cell would read every number in the other system (80 kg as 80 lb):
-    the cell allows only the system written, with a message, and read-back refuses an edit."""
-    c = case("article_acme")
-    path = export_case(c, tmp_path / "acme.xlsx")
-    wb = load_workbook(path)
-    cell = cell_of(wb, "units")
-    rules = [dv for dv in cell.parent.data_validations.dataValidation
-             if cell.coordinate in dv.sqref]
-    assert len(rules) == 1 and rules[0].formula1 == f'"{c.units}"'
-    assert rules[0].showErrorMessage and "Export the case again" in rules[0].error
-    cell.value = "metric" if c.units == "inch" else "inch"
-    edited = tmp_path / "other-units.xlsx"
-    wb.save(edited)
-    with pytest.raises(InputError, match=r"Inputs!C3 \(units\).*must stay the unit system"):
-        read_inputs(edited)
-
-
-def test_numeric_inputs_carry_their_schema_limits(tmp_path):
-    """A mass of -80 kg, a text in a number cell: refused by the cell's validation, whose
-    limits are the schema's in display units."""
-    c = case("thk_transfer")
-    wb = load_workbook(export_case(c, tmp_path / "thk.xlsx"))
-    ws = wb["Inputs"]
-    rules = {}
-    for dv in ws.data_validations.dataValidation:
-        for rng in dv.sqref.ranges:
-            rules[rng.coord] = dv
-    row = next(r[0].row for r in ws.iter_rows(min_row=6) if r[6].value == "axis.mass")
-    dv = rules[f"C{row}"]
-    assert dv.type == "decimal" and dv.showErrorMessage and dv.errorStyle == "stop"
-    assert float(dv.formula1) > 0 and float(dv.formula2) == pytest.approx(1e6)
-    row = next(r[0].row for r in ws.iter_rows(min_row=6) if r[6].value == "screw.starts")
-    assert rules[f"C{row}"].type == "whole"
-    row = next(r[0].row for r in ws.iter_rows(min_row=6) if r[6].value == "profile.stroke")
-    assert float(rules[f"C{row}"].formula2) == pytest.approx(30_000)      # 30 m in mm
-
-
-@pytest.mark.external
 def test_machine_workbook_names_and_formulas(books):
     c = case("machine_xyz")
     wb = load_workbook(books.path("machine_xyz"))
@@ -268,89 +229,6 @@ def test_machine_workbook_names_and_formulas(books):
     assert bought["lead"] == pytest.approx([a.screw.lead * 1e3 for a in c.axes.values()])
     assert bought["required Ca"] == pytest.approx(
         [rep.quantities["required_dynamic_rating"][0] for rep in reports_of(axes_of(c)).values()])
-
-
-def test_every_computed_cell_is_a_live_formula(tmp_path):
-    c = case("thk_transfer")
-    wb = load_workbook(export_case(c, tmp_path / "thk.xlsx"))
-    rep = reports_of(axes_of(c))
-    for key in next(iter(rep.values())).quantities:
-        cell = cell_of(wb, key)
-        assert cell.data_type == "f" and str(cell.value).startswith("="), key
-
-
-def test_read_back_round_trip(tmp_path):
-    for name in ("thk_transfer", "machine_xyz", "vertical_axis"):
-        c = case(name)
-        path = export_case(c, tmp_path / f"{name}.xlsx")
-        back = read_inputs(path)
-        assert list(back) == list(c.axes)
-        for axis_name, objs in back.items():
-            a = c.axes[axis_name]
-            new = size_axis(*objs)
-            old = size_axis(a.axis, a.profile, a.screw, a.installation, a.motor,
-                            a.requirements)
-            for key, (value, kind, text) in old.quantities.items():
-                if isinstance(value, str):
-                    assert new.quantities[key][0] == value
-                else:
-                    assert new.quantities[key][0] == pytest.approx(value, rel=1e-12), key
-
-
-def test_text_from_a_case_is_never_a_formula(tmp_path):
-    c = case("thk_transfer")
-    (name, a), = c.axes.items()
-    evil = replace(a.screw, designation="=HYPERLINK(\"http://x\",\"y\")")
-    axes = {"+cmd|' /C calc'!A0": (a.axis, a.profile, evil, a.installation, a.motor,
-                                   a.requirements)}
-    meta = dict(name="-2+3", revision="@SUM(A1)", date="=NOW()", units="metric",
-                notes="=1+1", machine=True)
-    path = export_axes(tmp_path / "evil.xlsx", axes, meta)
-    wb = load_workbook(path)
-    texts = [cell for ws in wb for row in ws.iter_rows() for cell in row
-             if isinstance(cell.value, str) and cell.value in (
-                 evil.designation, "-2+3", "@SUM(A1)", "=NOW()", "=1+1",
-                 "+cmd|' /C calc'!A0")]
-    assert {t.value for t in texts} >= {evil.designation, "-2+3", "@SUM(A1)", "=NOW()",
-                                        "=1+1", "+cmd|' /C calc'!A0"}
-    for t in texts:
-        assert t.data_type == "s", t.coordinate
-
-
-def test_refuses_to_overwrite_and_writes_atomically(tmp_path):
-    c = case("article_acme")
-    target = tmp_path / "book.xlsx"
-    target.write_text("keep me")
-    with pytest.raises(InputError, match="book.xlsx.*already exists"):
-        export_case(c, target)
-    assert target.read_text() == "keep me"
-    export_case(c, target, overwrite=True)
-    assert load_workbook(target)["Inputs"]
-    # the temporary file's private mode is not kept: the workbook is as readable as any file
-    umask = os.umask(0)
-    os.umask(umask)
-    assert os.stat(target).st_mode & 0o777 == 0o666 & ~umask
-    # bad input: an error, no file, no temporary file left behind
-    bad = tmp_path / "bad.xlsx"
-    (n, a), = c.axes.items()
-    with pytest.raises(InputError, match="unit_system.*furlongs"):
-        export_axes(bad, axes_of(c), dict(units="furlongs"))
-    with pytest.raises(InputError, match="screw"):
-        export_axes(bad, {n: (a.axis, a.profile, None, a.installation, a.motor,
-                              a.requirements)})
-    assert not bad.exists()
-    assert sorted(os.listdir(tmp_path)) == ["book.xlsx"]
-
-
-def test_failure_while_saving_leaves_nothing(tmp_path, monkeypatch):
-    from openpyxl.workbook.workbook import Workbook
-    def boom(self, filename):
-        Path(filename).write_bytes(b"half")
-        raise OSError("disk full")
-    monkeypatch.setattr(Workbook, "save", boom)
-    with pytest.raises(OSError, match="disk full"):
-        export_case(case("article_acme"), tmp_path / "x.xlsx")
-    assert os.listdir(tmp_path) == []
 
 
 def test_candidates_and_purchasing(tmp_path):
@@ -401,29 +279,6 @@ def test_read_case_of_an_edited_workbook_reloads_as_the_recalculated_book(tmp_pa
     reports = {n: again.report(n) for n in again.axes}
     out = load_workbook(recalc(tmp_path, edited)[0], data_only=True)
     assert compare(out, reports) >= 40
-
-
-def test_read_case_of_a_machine_keeps_every_axis(tmp_path):
-    c = case("machine_xyz")
-    back = read_case(export_case(c, tmp_path / "xyz.xlsx"))
-    assert back.machine and list(back.axes) == list(c.axes)
-    again = load_case(dump_case(back, tmp_path / "xyz.toml"))
-    for n, a in c.axes.items():
-        old, new = a.report(), again.axes[n].report()
-        for key, (value, kind, text) in old.quantities.items():
-            got = new.quantities[key][0]
-            assert got == value if isinstance(value, str) else \
-                got == pytest.approx(value, rel=1e-12), (n, key)
-
-
-def test_read_case_refuses_other_files(tmp_path):
-    other = tmp_path / "other.xlsx"
-    from openpyxl import Workbook
-    Workbook().save(other)
-    with pytest.raises(InputError, match="not a leadscrew sizing workbook"):
-        read_case(other)
-    with pytest.raises(InputError, match="must be an existing workbook"):
-        read_case(tmp_path / "none.xlsx")
 
 
 def _held_axes():
@@ -515,44 +370,6 @@ def test_accuracy_budget_is_live_for_every_class_and_band(tmp_path):
 
 
 @pytest.mark.external
-def test_read_case_keeps_a_ramp_time_as_a_ramp_time(tmp_path):
-    """The Inputs sheet has the ramp time as an input next to the acceleration: the case's
-    own one is filled in, read_case gives it back, and editing it recalculates the book."""
-    c = case("thk_transfer")
-    given = c.axis().profile
-    assert given.ramp_time is not None and given.acceleration is None
-    path = export_case(c, tmp_path / "thk.xlsx")
-    back = read_case(path)
-    assert back.axis().profile == given
-    profile_table = dump_case(back, tmp_path / "back.toml").read_text().split("[profile]")[1]
-    profile_table = profile_table.split("\n[")[0]
-    keys = [line.split("=")[0].strip() for line in profile_table.splitlines() if "=" in line]
-    assert 'ramp_time = "0.15 s"' in profile_table and "acceleration" not in keys
-    # a case that gives the acceleration keeps the acceleration
-    v = case("vertical_axis")
-    assert read_case(export_case(v, tmp_path / "v.xlsx")).axis().profile == v.axis().profile
-    # edit the ramp time: the book recalculates like the library on the case read back
-    wb = load_workbook(path)
-    assert cell_of(wb, "profile_acceleration").parent.cell(
-        cell_of(wb, "profile_acceleration").row, 3).value is None
-    set_input(wb, "profile_ramp_time", 0.2)                   # s
-    edited = tmp_path / "edited.xlsx"
-    wb.save(edited)
-    again = read_case(edited)
-    assert again.axis().profile.ramp_time == pytest.approx(0.2)
-    assert again.axis().profile.acceleration is None
-    reports = {n: again.report(n) for n in again.axes}
-    out = load_workbook(recalc(tmp_path, edited)[0], data_only=True)
-    assert compare(out, reports) >= 40
-    assert cell_of(out, "move_ramp_time").value == pytest.approx(0.2, rel=1e-9)
-    # both given: the read-back says which to drop
-    set_input(wb, "profile_acceleration", 5000)               # mm/s²
-    wb.save(edited)
-    with pytest.raises(InputError, match="give exactly one of acceleration or ramp_time"):
-        read_case(edited)
-
-
-@pytest.mark.external
 def test_critical_speed_under_axial_load_is_live(tmp_path):
     """The reader's letter in the book: P_cr of the speed span, N_c under the peak force and
     the critical-speed limit follow the yes/no input, the supports and the span like the
@@ -602,37 +419,6 @@ def test_critical_speed_under_axial_load_is_live(tmp_path):
 
 
 @pytest.mark.external
-def test_read_case_keeps_cycles_per_hour(tmp_path):
-    """The Inputs sheet has cycles per hour as an optional input next to the dwell: a profile
-    given by its cycle rate comes back as that rate (not as the dwell it leaves), and editing
-    it recalculates the book like the library."""
-    c = case("thk_transfer")
-    ax = c.axis()
-    given = replace(ax.profile, dwell=0.0, cycles_per_hour=600)
-    rated = replace(c, axes={next(iter(c.axes)): replace(ax, profile=given)})
-    path = export_case(rated, tmp_path / "rated.xlsx")
-    back = read_case(path)
-    assert back.axis().profile == given
-    profile_table = dump_case(back, tmp_path / "back.toml").read_text().split("[profile]")[1]
-    profile_table = profile_table.split("\n[")[0]
-    assert "cycles_per_hour = 600" in profile_table and "dwell" not in profile_table
-    # a case that gives the dwell keeps the dwell, and no rate
-    assert read_case(export_case(c, tmp_path / "thk.xlsx")).axis().profile == ax.profile
-    wb = load_workbook(path)
-    set_input(wb, "profile_cycles_per_hour", 900)
-    edited = tmp_path / "edited.xlsx"
-    wb.save(edited)
-    again = read_case(edited)
-    assert again.axis().profile.cycles_per_hour == pytest.approx(900)
-    reports = {n: again.report(n) for n in again.axes}
-    out = load_workbook(recalc(tmp_path, edited)[0], data_only=True)
-    assert compare(out, reports) >= 40
-    assert cell_of(out, "move_dwell").value == pytest.approx(
-        again.axis().profile.dwell_time, rel=1e-9)
-    assert cell_of(out, "cycle_time").value == pytest.approx(4.0, rel=1e-9)   # 3600 s / 900
-
-
-@pytest.mark.external
 @pytest.mark.parametrize("name", ["thk_transfer", "article_acme", "vertical_axis", "teaching",
                                   "machine_xyz"])
 def test_gnumeric_and_libreoffice_agree_with_the_library(books, name):
@@ -667,213 +453,6 @@ def test_a_zero_limit_and_a_zero_margin_agree_everywhere(tmp_path):
     wb = load_workbook(recalc(tmp_path, path)[0], data_only=True)
     compare(wb, {"main": rep})
     assert governing_rows(wb) == [rep.governing.name]
-
-
-# --- the Purchasing sheet: a request for quotation --------------------------------------------
-#: every field a ball-screw RFQ needs, in every workbook with a ball screw
-RFQ_FIELDS = (
-    "sizing status", "governing check", "least margin", "maker", "designation", "screw type",
-    "nominal size (catalogue)", "shaft outer diameter", "lead", "starts", "hand of thread",
-    "thread length", "overall length", "material", "heat treatment", "surface",
-    "rating basis", "catalogue Ca", "required Ca", "catalogue C0a", "required C0a",
-    "catalogue entry", "nut type", "flange shape and orientation", "wipers / seals",
-    "preload class", "preload", "preload / Ca", "preload torque", "backlash of the nut",
-    "allowed backlash", "accuracy class", "ep over the stroke", "v300",
-    "required positioning accuracy", "drive-end journal", "far-end journal", "end drawing no.",
-    "bearing arrangement", "support units", "end supports (buckling / speed)",
-    "peak axial load", "mean axial load", "peak screw speed", "mean screw speed",
-    "peak linear speed", "stroke", "required life", "rating life", "orientation",
-    "self-locking", "brake", "holding torque", "lubricant", "relubrication interval",
-    "quantity per machine", "spares", "required date", "RFQ number", "buyer contact",
-    "engineering approval")
-#: what a lead-screw (Acme, trapezoidal) supplier needs instead of the ball-nut ratings
-THREAD_FIELDS = ("nut load rating", "nut material", "thread form and class")
-BALL_ONLY = ("catalogue Ca", "required Ca", "catalogue C0a", "required C0a", "preload class",
-             "preload", "preload / Ca", "preload torque", "rating life")
-#: Purchasing fields that follow an input or a computed quantity: (field, a defined name the
-#: formula must reference, without the axis prefix)
-LIVE = (("designation", "screw_designation"), ("screw type", "screw_kind"),
-        ("maker", "rfq_catalogue_row"), ("nominal size (catalogue)", "rfq_catalogue_row"),
-        ("shaft outer diameter", "screw_nominal_diameter"), ("lead", "screw_lead"),
-        ("starts", "screw_starts"), ("overall length", "screw_length"),
-        ("material", "screw_material"), ("catalogue Ca", "screw_dynamic_rating"),
-        ("catalogue C0a", "screw_static_rating"), ("required Ca", "required_dynamic_rating"),
-        ("required C0a", "required_static_rating"), ("preload class", "screw_preload_method"),
-        ("preload", "screw_preload"), ("preload torque", "preload_torque"),
-        ("backlash of the nut", "screw_backlash"), ("allowed backlash", "req_backlash"),
-        ("accuracy class", "screw_accuracy_grade"), ("ep over the stroke", "profile_stroke"),
-        ("v300", "screw_accuracy_grade"), ("required positioning accuracy", "req_accuracy"),
-        ("drive-end journal", "inst_speed_supports"), ("far-end journal", "inst_speed_supports"),
-        ("bearing arrangement", "inst_speed_supports"),
-        ("end supports (buckling / speed)", "inst_buckling_supports"),
-        ("peak axial load", "peak_force"), ("mean axial load", ("equivalent_load", "rms_force")),
-        ("peak screw speed", "max_screw_speed"), ("mean screw speed", ("mean_screw_speed", "phase_distance")),
-        ("peak linear speed", "move_peak_speed"), ("stroke", "profile_stroke"),
-        ("required life", "req_life_hours"), ("rating life", "life_hours"),
-        ("orientation", "axis_orientation"), ("self-locking", "back_efficiency"),
-        ("brake", "axis_orientation"), ("sizing status", "passed"),
-        ("governing check", "governing"), ("nut material", "screw_nut_material"),
-        ("thread form and class", "screw_kind"), ("nut load rating", "screw_nut_rating"))
-BUYER = ("hand of thread", "thread length", "heat treatment", "surface",
-         "flange shape and orientation", "wipers / seals", "end drawing no.", "support units",
-         "lubricant", "relubrication interval", "spares", "required date", "RFQ number",
-         "buyer contact", "engineering approval")
-
-
-def purchase_rows(ws):
-    """{field: row} of the Purchasing sheet (the field's name is the first line of column A)."""
-    return {str(r[0].value).split("\n")[0]: r[0].row for r in ws.iter_rows(min_row=6)
-            if r[0].value}
-
-
-def test_purchasing_is_a_request_for_quotation_of_live_formulas(tmp_path):
-    """Every RFQ field is there; what comes from an input or a computed quantity is a formula
-    of that input's or quantity's defined name (no fixed text that goes stale); the fields
-    nobody knows yet are yellow blanks; an Acme screw gets a lead-screw supplier's fields."""
-    for name in ("machine_xyz", "vertical_axis", "article_acme"):
-        c = case(name)
-        wb = load_workbook(export_case(c, tmp_path / f"{name}.xlsx"))
-        ws = wb["Purchasing"]
-        rows = purchase_rows(ws)
-        ball = all(a.screw.kind == "ball" for a in c.axes.values())
-        wanted = RFQ_FIELDS if ball else tuple(f for f in RFQ_FIELDS if f not in BALL_ONLY)
-        if all(a.axis.orientation == "horizontal" for a in c.axes.values()):
-            wanted = tuple(f for f in wanted if f != "holding torque")   # the brake row says so
-        missing = [f for f in wanted if f not in rows]
-        assert not missing, (name, missing)
-        if ball:
-            assert not set(THREAD_FIELDS) & set(rows) - {"nut material"}, name
-        else:
-            assert set(THREAD_FIELDS) <= set(rows) and not set(BALL_ONLY) & set(rows), name
-        for j, (title, a) in enumerate(c.axes.items()):
-            pre = f"{title}_" if c.machine else ""
-            col = 3 + j
-            for fld, ref in LIVE:
-                if fld not in rows:
-                    continue
-                cell = ws.cell(rows[fld], col)
-                refs = [r for r in ((ref,) if isinstance(ref, str) else ref)
-                        if pre + r in wb.defined_names]
-                if not refs:
-                    # a quantity this axis does not have (no life asked, a thread nut)
-                    assert cell.data_type == "s" or "n/a" in str(cell.value), (name, fld)
-                    continue
-                assert cell.data_type == "f", (name, title, fld, cell.value)
-                assert pre + refs[0] in cell.value, (name, title, fld, cell.value)
-            for fld in BUYER:
-                cell = ws.cell(rows[fld], col if fld not in ("RFQ number", "buyer contact",
-                                                             "engineering approval") else 3)
-                assert cell.value in (None, ""), (name, fld, cell.value)
-                assert cell.fill.fgColor.rgb.endswith("FFF9C4"), (name, fld)
-        # the units follow the Inputs' unit system (a formula of it, not fixed text)
-        unit = ws.cell(rows["lead"], 2).value
-        assert unit.startswith("=") and "units" in unit
-        assert ws["A4"].value.startswith("=") and "passed" in ws["A4"].value
-        assert "RFQ catalogue" in wb.sheetnames and wb["RFQ catalogue"].sheet_state == "hidden"
-
-
-def _purchase_after(tmp_path, path, engine):
-    book = recalc(tmp_path, path)[0] if engine == "libreoffice" else recalc_gnumeric(tmp_path,
-                                                                                      path)
-    wb = load_workbook(book, data_only=True)
-    return wb, purchase_list(wb["Purchasing"])
-
-
-@pytest.mark.external
-def test_purchasing_follows_edited_inputs_in_both_engines(tmp_path):
-    """Edit the designation, the preload and the length on the Inputs sheet: after a
-    recalculation in LibreOffice and in Gnumeric the RFQ shows the new order code, its maker
-    and catalogue size, the new preload and its drag torque (the library's), the new length,
-    and says the ratings of the Inputs are not those the catalogue lists for the new code."""
-    c = case("vertical_axis")
-    a = c.axis()
-    wb = load_workbook(export_case(c, tmp_path / "v.xlsx"))
-    set_input(wb, "screw_designation", "HIWIN R32-10K5-FSCDIN")
-    set_input(wb, "screw_preload", 400)                      # N
-    set_input(wb, "screw_length", 800)                       # mm
-    set_input(wb, "screw_accuracy_grade", "5")
-    edited = tmp_path / "edited.xlsx"
-    wb.save(edited)
-    screw = replace(a.screw, designation="HIWIN R32-10K5-FSCDIN", preload=400.0, length=0.8,
-                    accuracy_grade="5")
-    rep = size_axis(a.axis, a.profile, screw, a.installation, a.motor, a.requirements)
-    from leadscrew.accuracy import lead_deviation
-    for engine in ("libreoffice", "gnumeric"):
-        book, got = _purchase_after(tmp_path, edited, engine)
-        assert got["designation"] == ["HIWIN R32-10K5-FSCDIN"], engine
-        assert got["maker"] == ["HIWIN"], engine
-        assert got["nominal size (catalogue)"] == ["R32: nominal 32 mm"], engine
-        assert "differ from the catalogue" in got["catalogue entry"][0], engine
-        assert got["preload"] == pytest.approx([400.0]), engine
-        assert got["preload / Ca"] == pytest.approx([400.0 / a.screw.dynamic_rating]), engine
-        assert got["preload torque"] == pytest.approx(
-            [rep.quantities["preload_torque"][0]], rel=1e-9), engine
-        assert got["overall length"] == pytest.approx([800.0]), engine
-        assert got["accuracy class"] == ["ISO 3408 class 5"], engine
-        assert got["ep over the stroke"] == pytest.approx(
-            [lead_deviation(a.profile.stroke, "5", "ISO 3408") * 1e6], rel=1e-9), engine
-        assert got["v300"] == pytest.approx([23.0]), engine
-        assert got["sizing status"][0].startswith("READY" if rep.passed else "NOT READY")
-
-
-@pytest.mark.external
-def test_a_failing_axis_is_not_ready_to_buy_in_both_engines(tmp_path):
-    """Gantry X fails its inertia ratio: its column and the sheet's verdict say NOT READY in
-    both engines, the passing axes READY; a single axis made to fail its life likewise."""
-    c = case("machine_xyz")
-    reports = reports_of(axes_of(c))
-    assert not reports["X"].passed and reports["Y"].passed and reports["Z"].passed
-    path = export_case(c, tmp_path / "xyz.xlsx")
-    v = case("vertical_axis")
-    wb = load_workbook(export_case(v, tmp_path / "v.xlsx"))
-    set_input(wb, "req_life_hours", 1e9)
-    failing = tmp_path / "v_fails.xlsx"
-    wb.save(failing)
-    for engine in ("libreoffice", "gnumeric"):
-        book, got = _purchase_after(tmp_path, path, engine)
-        x, y, z = got["sizing status"]
-        assert x.startswith("NOT READY: fails inertia ratio"), (engine, x)
-        assert y.startswith("READY") and z.startswith("READY"), engine
-        verdict = book["Purchasing"]["A4"].value
-        assert verdict.startswith("NOT READY TO BUY") and "axis X" in verdict, (engine, verdict)
-        assert got["governing check"][0] == "inertia ratio"
-        assert got["least margin"][0] == pytest.approx(reports["X"].governing.margin, rel=1e-9)
-        book, got = _purchase_after(tmp_path, failing, engine)
-        assert got["sizing status"][0].startswith("NOT READY: fails rating life"), engine
-        assert book["Purchasing"]["A4"].value.startswith("NOT READY TO BUY"), engine
-
-
-def test_concurrent_exports_to_one_new_file_one_wins_and_killed_exports_are_cleaned(tmp_path):
-    """Two writers race for one new file without --force: exactly one succeeds, the other gets
-    an InputError; a temporary file a killed export left behind is removed by the next
-    export, one of a live process is not."""
-    import threading
-    c = case("teaching")
-    target = tmp_path / "race.xlsx"
-    results = []
-    barrier = threading.Barrier(2)
-
-    def write():
-        barrier.wait()
-        try:
-            results.append(export_case(c, target))
-        except InputError as err:
-            results.append(err)
-    threads = [threading.Thread(target=write) for _ in range(2)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    assert sum(isinstance(r, InputError) for r in results) == 1, results
-    assert load_workbook(target)["Inputs"] is not None
-    dead = tmp_path / ".leadscrew-999999999-abc.xlsx"       # no such process
-    live = tmp_path / f".leadscrew-{os.getpid()}-xyz.xlsx"  # this one is alive
-    dead.write_bytes(b"partial")
-    live.write_bytes(b"partial")
-    export_case(c, tmp_path / "next.xlsx")
-    assert not dead.exists() and live.exists()
-    leftovers = [p.name for p in tmp_path.iterdir() if p.name.startswith(".leadscrew-")]
-    assert leftovers == [live.name]
 
 
 @pytest.mark.external
@@ -995,64 +574,11 @@ def test_stored_values_equal_the_libreoffice_recalculation(books, name):
     assert len(cells) > 500
 
 
-def test_axis_names_that_differ_only_in_case_are_refused(tmp_path):
-    """Sheet and defined names ignore case, so axes 'x' and 'X' would share cells: the case
-    file is refused naming the file and both axes, and so is such a dict given to the export."""
-    from leadscrew.cases import CaseError
-    text = (CASES / "machine_xyz.toml").read_text()
-    path = tmp_path / "clash.toml"
-    path.write_text(text.replace("[axes.Y.", "[axes.x."))
-    with pytest.raises(CaseError) as err:
-        load_case(path)
-    message = str(err.value)
-    assert "clash.toml" in message and "[axes.x]" in message and "[axes.X]" in message
-    assert "case" in message
-    c = case("machine_xyz")
-    design = c.axes["X"].design
-    with pytest.raises(InputError, match="twice"):
-        export_axes(tmp_path / "clash.xlsx", {"x": design, "X": design})
-    assert not (tmp_path / "clash.xlsx").exists()
-
-
-def test_an_axis_name_fits_its_sheet_names(tmp_path):
-    """An axis name of 19 characters gives the sheet 'name Calculation' of 31, Excel's
-    longest; one of 20 is refused before anything is written."""
-    design = case("machine_xyz").axes["X"].design
-    long = "A" * 19
-    wb = load_workbook(export_axes(tmp_path / "long.xlsx", {long: design, "B": design}))
-    assert f"{long} Calculation" in wb.sheetnames and len(f"{long} Calculation") == 31
-    with pytest.raises(InputError, match="19 characters"):
-        export_axes(tmp_path / "longer.xlsx", {long + "A": design, "B": design})
-    assert not (tmp_path / "longer.xlsx").exists()
-
-
 # ---------------------------------------------------------------------------------- print
 def xml_of(path, part):
     import zipfile
     with zipfile.ZipFile(path) as z:
         return z.read(part).decode()
-
-
-@pytest.mark.parametrize("name", ALL_CASES)
-def test_print_setup_paper_headers_and_hidden_tables(tmp_path, name):
-    """Every printed sheet: the case's paper (A4 metric, Letter inch), one page wide, the case
-    and revision in the header and the sheet and page number in the footer; the Tables and
-    the RFQ catalogue are hidden (not printed); no sheet prints its SI values as 0.00000E+00."""
-    c = case(name)
-    path = export_case(c, tmp_path / f"{name}.xlsx")
-    wb = load_workbook(path)
-    assert wb["Tables"].sheet_state == "hidden"
-    assert wb["RFQ catalogue"].sheet_state == "hidden"
-    paper = "1" if c.units == "inch" else "9"              # Letter, A4
-    for ws in wb.worksheets:
-        if ws.sheet_state != "visible":
-            continue
-        assert str(ws.page_setup.paperSize) == paper, ws.title
-        assert ws.page_setup.fitToWidth == 1 and ws.sheet_properties.pageSetUpPr.fitToPage
-        assert c.name[:40] in ws.oddHeader.left.text.replace("&&", "&"), ws.title
-        assert ws.oddFooter.left.text == "&A" and "&P" in ws.oddFooter.right.text
-        formats = {cell.number_format for row in ws.iter_rows() for cell in row}
-        assert "0.00000E+00" not in formats, ws.title
 
 
 @pytest.mark.parametrize("name", ["thk_transfer", "machine_xyz"])
@@ -1115,120 +641,6 @@ def test_opens_anywhere_fills_protection_and_charts(tmp_path):
         assert re.findall(r'<axPos val="(\w)"', chart) == ["b", "l"]
 
 
-def pdf_pages(tmp_path, path):
-    """[(page width, height in points, footer sheet name, page text)] of the LibreOffice PDF."""
-    import re
-    soffice = needs_program("soffice")
-    needs_program("pdftotext")
-    needs_program("pdfinfo")
-    profile = tmp_path / "pdf-profile"
-    out = tmp_path / "pdf"
-    subprocess.run([soffice, f"-env:UserInstallation=file://{profile}", "--headless",
-                    "--convert-to", "pdf", "--outdir", str(out), str(path)],
-                   check=True, capture_output=True, timeout=180)
-    pdf = out / (Path(path).stem + ".pdf")
-    info = subprocess.run(["pdfinfo", "-f", "1", "-l", "999", str(pdf)], capture_output=True,
-                          text=True, check=True).stdout
-    sizes = [tuple(float(x) for x in m) for m in
-             re.findall(r"Page\s+\d+ size:\s+([\d.]+) x ([\d.]+)", info)]
-    pages = []
-    for k, (w, h) in enumerate(sizes, 1):
-        text = subprocess.run(["pdftotext", "-f", str(k), "-l", str(k), "-layout", str(pdf),
-                               "-"], capture_output=True, text=True, check=True).stdout
-        lines = [line for line in text.splitlines() if line.strip()]
-        m = re.match(r"\s*(.*?)\s+page \d+ of \d+\s*$", lines[-1])
-        pages.append((w, h, m.group(1) if m else None, text))
-    return pages
-
-
-@pytest.mark.external
-@pytest.mark.parametrize("name", ALL_CASES)
-def test_the_workbook_prints_in_a_few_clean_pages(tmp_path, name):
-    """The LibreOffice print of each example case: every page on the case's paper with its
-    sheet named in the footer; the Calculation on at most two pages, the Checks (with the
-    phase table and the charts) on one, Inputs on at most two and Purchasing on at most
-    three; neither Tables nor a hidden sheet printed; 7 pages at most for one axis (it was
-    10-12 with a sheet per calculation step) and 18 for the three-axis machine (it was 32),
-    without a Candidates sheet (one page more); no section heading left at a page's foot and
-    no '###', 'nan' or over-long number anywhere."""
-    import re
-    from collections import Counter
-    c = case(name)
-    path = export_case(c, tmp_path / f"{name}.xlsx")
-    pages = pdf_pages(tmp_path, path)
-    letter = (612.0, 792.0)
-    a4 = (595.0, 842.0)
-    paper = letter if c.units == "inch" else a4
-    for w, h, sheet, _ in pages:
-        assert sorted((round(w), round(h))) == sorted(round(x) for x in paper), (sheet, w, h)
-    per_sheet = Counter(sheet for *_, sheet, _ in pages)
-    assert None not in per_sheet, per_sheet
-    wb = load_workbook(path)
-    printed = [ws.title for ws in wb.worksheets if ws.sheet_state == "visible"]
-    assert set(per_sheet) == set(printed)
-    allowed = {"Inputs": 2, "Purchasing": 3, "Calculation": 2, "Checks": 1}
-    for sheet, n in per_sheet.items():
-        assert n <= allowed[sheet.split()[-1]], (sheet, n)
-    axes = len(c.axes)
-    assert len(pages) <= (7 if axes == 1 else 18), per_sheet
-    headings = {sec for sec, *_ in __import__("leadscrew.export", fromlist=["x"])
-                .PURCHASE_FIELDS} | {"Move", "Thrust", "Speed", "Life", "Nut", "Accuracy",
-                                     "Drive", "Charts"}
-    for *_, sheet, page in pages:                  # no section heading left at a page's foot
-        lines = [line.strip() for line in page.splitlines() if line.strip()]
-        assert lines[-2] not in headings and lines[-3] not in headings, (sheet, lines[-3:])
-    text = "\n".join(t for *_, t in pages)
-    bad = re.findall(r"###|\bnan\b|\d\.\d{5}E[+-]|\d{1,3}(?:,\d{3}){2,}\.\d+|\d{4,}\.\d%", text)
-    assert not bad, bad[:10]
-
-
-@pytest.mark.parametrize("name", ALL_CASES)
-def test_read_back_gives_clean_numbers_and_keeps_defaults(tmp_path, name):
-    """A workbook read back and saved as a case file says what the case said: 3000 rpm (not
-    2999.999999999997 rpm), 0.02 mm, no number longer than 15 significant digits; a field at
-    its default stays the default (not written out as if changed); name, revision, notes and
-    quantity kept."""
-    import re
-    from leadscrew.case_writer import dumps_case
-    c = case(name)
-    back = read_case(export_case(c, tmp_path / f"{name}.xlsx"))
-    text = dumps_case(back)
-    digits = [m for m in re.findall(r'"(-?[0-9.]+(?:e[-+]?\d+)?) ', text)
-              if len(m.split("e")[0].replace("-", "").replace(".", "").lstrip("0")) > 15]
-    assert not digits, digits
-    original = dumps_case(c)
-    keys = lambda t: {line.split(" = ")[0] for line in t.splitlines() if " = " in line}  # noqa
-    assert keys(text) == keys(original)                  # no default written out as changed
-    for line in original.splitlines():
-        if "rpm" in line or line.startswith(("stroke", "mass", "lead =")):
-            assert line in text.splitlines(), line
-    assert (back.name, back.revision, back.notes, back.quantity) == \
-        (c.name, c.revision, c.notes, c.quantity)
-
-
-def test_purchasing_states_the_rating_basis_and_the_required_ca_on_it(tmp_path):
-    """A ball screw rated per 10^6 inches of travel: the Purchasing sheet says so, and asks
-    for the required Ca on that basis (the sizing's ISO value converted back,
-    life.rating_on_basis), in the stored values a viewer sees without recalculating."""
-    from leadscrew.life import rating_on_basis
-    c = case("thk_transfer")
-    name, ax = next(iter(c.axes.items()))
-    inch_rated = replace(c, axes={name: replace(ax, screw=replace(ax.screw,
-                                                                    rating_basis="1e6 in"))})
-    for label, cc in (("rev", c), ("in", inch_rated)):
-        wb = load_workbook(export_case(cc, tmp_path / f"{label}.xlsx"), data_only=True)
-        bought = purchase_list(wb["Purchasing"])
-        a = cc.axis()
-        rep = a.design.size()
-        need = rating_on_basis(rep.quantities["required_dynamic_rating"].value, a.screw.lead,
-                               a.screw.rating_basis)
-        assert bought["required Ca"][0] == pytest.approx(need, rel=1e-6)        # N (metric)
-        assert ("10⁶ inches" in bought["rating basis"][0]) == (label == "in")
-    # the inch basis asks for (lead / 1 in)^(1/3) of the ISO value: 40 mm lead -> 1.166
-    assert need / rep.quantities["required_dynamic_rating"].value == pytest.approx(
-        (0.040 / 0.0254) ** (1 / 3), rel=1e-12)
-
-
 # --- the package leadscrew.excel ---------------------------------------------------------------
 
 def excel_imports():
@@ -1271,25 +683,3 @@ def test_the_old_module_name_gives_every_public_name():
     assert {"export_axes", "export_case", "read_inputs", "read_case", "INPUTS",
             "build_workbook", "PURCHASE_FIELDS"} <= set(leadscrew.export.__all__)
 
-
-def test_reading_a_workbook_back_keeps_the_case_files_comments_and_defaults(tmp_path):
-    """The export keeps the case file's text (hidden Tables sheet); a workbook read back and
-    written as a case file is that file with the edited values on their lines: its comments
-    and [defaults] stay, an unedited workbook gives the file byte for byte."""
-    from leadscrew.case_writer import dumps_case
-    for name in ("thk_transfer", "machine_xyz"):
-        c = case(name)
-        path = export_case(c, tmp_path / f"{name}.xlsx")
-        assert dumps_case(read_case(path)) == c.text
-        wb = load_workbook(path)
-        ws = [w for w in wb.worksheets if w.title.endswith("Inputs")][0]
-        row = next(r for r in ws.iter_rows(min_row=6) if r[6].value == "axis.mass")
-        row[2].value = row[2].value * 2
-        wb.save(tmp_path / "edited.xlsx")
-        back = read_case(tmp_path / "edited.xlsx")
-        text = dumps_case(back)
-        assert text.count("#") == c.text.count("#") and ("[defaults" in text) == c.machine
-        first = next(iter(c.axes))
-        assert loads_case(text).axes[first].axis.mass == pytest.approx(
-            2 * c.axes[first].axis.mass)
-        assert len(text.splitlines()) == len(c.text.splitlines())    # one line changed
