@@ -1,14 +1,21 @@
 """The declaration's evaluations in numbers (leadscrew.evaluations): one design in floats
-(Report) and every candidate of a screen in numpy arrays (Candidates), with the compact
-candidate values (CandidateValues) and the blocks a large screen is cut in (grid_blocks)."""
+(DesignEvaluation) and every candidate of a screen in numpy arrays (Candidates), with the compact
+candidate values (CandidateValues) and the blocks a large screen is cut in (grid_blocks); and
+the one interface (Evaluation) that these two and the workbook's cells (leadscrew.cells.Cells)
+implement, against what declare() calls."""
 
+import ast
+import inspect
 from dataclasses import replace
 
 import numpy as np
 import pytest
 
+from leadscrew import model
 from leadscrew.cases import example_cases, load_case
-from leadscrew.evaluations import Candidates, CandidateValues, Report, grid_blocks
+from leadscrew.cells import Cells
+from leadscrew.evaluations import (Candidates, CandidateValues, DesignEvaluation, Evaluation,
+                                   grid_blocks)
 from leadscrew.margins import margin
 from leadscrew.model import CHECK_DECLARATIONS, declare
 from leadscrew.motion import phases
@@ -30,9 +37,9 @@ def evaluated(ax, cls, *args):
 
 @pytest.mark.parametrize("stem", ["thk_transfer", "vertical_axis", "article_acme"])
 def test_a_report_evaluation_orders_its_checks_as_declared(stem):
-    """Report keeps the checks in the order of CHECK_DECLARATIONS, whatever order declare()
+    """DesignEvaluation keeps the checks in the order of CHECK_DECLARATIONS, whatever order declare()
     evaluates them in, each a Check whose margin is margins.margin of its value and limit."""
-    ev = evaluated(axis_case(stem), Report, declared_check)
+    ev = evaluated(axis_case(stem), DesignEvaluation, declared_check)
     ordered = [c.key for c in ev.ordered_checks]
     assert ordered == sorted(ordered, key=KEYS.index)
     for c in ev.ordered_checks:
@@ -47,7 +54,7 @@ def test_one_candidate_of_the_design_itself_has_the_reports_margins_and_quantiti
     float evaluation's numbers: two evaluations of one declaration."""
     ax = axis_case(stem)
     inst = ax.installation
-    report = evaluated(ax, Report, declared_check)
+    report = evaluated(ax, DesignEvaluation, declared_check)
     grid = evaluated(ax, Candidates, [ax.screw], [(inst.buckling_supports, inst.speed_supports)],
                      [(inst.buckling_length, inst.speed_span)], KEYS)
     assert grid.shape == (1, 1) and grid.n == 1
@@ -136,3 +143,83 @@ def test_the_grid_blocks_cover_every_candidate_once():
             seen[rows, cols] += 1
         assert (seen == 1).all(), (n_screws, n_mountings, chunk)
         assert len(blocks) == 1 or chunk is not None
+
+
+#: the three evaluations of the declaration
+EVALUATIONS = (DesignEvaluation, Candidates, Cells)
+#: the methods of Evaluation that are not abstract, each an answer its docstring gives: the
+#: ones each evaluation takes from the base as they are
+DEFAULTS = {DesignEvaluation: {"sheet", "section", "step", "given"},
+            Candidates: {"sheet", "section", "step", "given", "note", "drive"},
+            Cells: {"given", "note", "drive"}}
+
+
+def called_on_the_evaluation(source):
+    """``{name: first line}`` of every attribute the functions of ``source`` take of their
+    evaluation ``ev`` (``ev.value(...)``, ``v = ev.value``), and the names of the functions
+    that take an ``ev``."""
+    tree = ast.parse(source)
+    names, takers = {}, set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.FunctionDef) and any(a.arg == "ev" for a in node.args.args):
+            takers.add(node.name)
+        if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) \
+                and node.value.id == "ev":
+            names.setdefault(node.attr, node.lineno)
+    return names, takers
+
+
+def interface():
+    """The public methods of Evaluation by name."""
+    return {name: fn for name, fn in vars(Evaluation).items()
+            if not name.startswith("_") and callable(fn)}
+
+
+def test_the_scan_finds_what_a_function_takes_of_its_evaluation():
+    names, takers = called_on_the_evaluation(
+        "def f(ev):\n    v = ev.value\n    with ev.only(v('a.b')):\n        ev.quantity()\n"
+        "def g(x):\n    return x.value\n")
+    assert names == {"value": 2, "only": 3, "quantity": 4} and takers == {"f"}
+
+
+def test_every_name_declare_calls_on_its_evaluation_is_on_the_interface():
+    """What leadscrew.model's functions take of ``ev`` is declared on Evaluation, and
+    everything Evaluation declares is used: the interface is the declaration's."""
+    names, takers = called_on_the_evaluation(inspect.getsource(model))
+    assert "declare" in takers and len(names) >= 20
+    missing = sorted(set(names) - set(interface()))
+    assert not missing, "declare() calls names that Evaluation does not declare: " + ", ".join(
+        f"ev.{n} (model.py line {names[n]})" for n in missing)
+    unused = sorted(set(interface()) - set(names))
+    assert not unused, "Evaluation declares what declare() never calls: " + ", ".join(unused)
+
+
+def test_every_method_of_the_interface_says_what_each_evaluation_gives():
+    for name, fn in interface().items():
+        doc = inspect.getdoc(fn) or ""
+        for word in ("report", "candidates", "workbook"):
+            assert word in doc, f"Evaluation.{name}'s docstring does not say what the {word} " \
+                                f"gives"
+
+
+@pytest.mark.parametrize("cls", EVALUATIONS, ids=lambda c: c.__name__)
+def test_each_evaluation_implements_the_interface(cls):
+    """Each of the three is an Evaluation with no abstract method left, and takes from the
+    base only the defaults of DEFAULTS (the answers the base's docstrings give for it)."""
+    assert issubclass(cls, Evaluation)
+    assert not cls.__abstractmethods__, f"{cls.__name__} does not implement " + \
+        ", ".join(sorted(cls.__abstractmethods__))
+    inherited = {name for name, fn in interface().items()
+                 if getattr(cls, name) is fn and name not in Evaluation.__abstractmethods__}
+    assert inherited == DEFAULTS[cls]
+
+
+def test_an_evaluation_without_a_method_says_which():
+    class Partial(DesignEvaluation):
+        def value(self, name):
+            return super(DesignEvaluation, self).value(name)
+
+    ev = Partial(None, None, None)
+    with pytest.raises(NotImplementedError, match=r"Partial does not implement "
+                                                  r"Evaluation\.value\(\)"):
+        ev.value("screw.lead")

@@ -28,6 +28,7 @@ from .threads import (ACME_HALF_ANGLE, BALL_FRICTION, TRAPEZOIDAL_HALF_ANGLE, ba
                       ball_backward, ball_forward, thread_backward, thread_efficiency_kernel)
 from .inputs import thread_mean_diameter
 from .errors import InputError
+from .evaluations import Evaluation
 from .life import reliability_factor
 
 __all__ = ["Cells", "PHASE_COLUMNS", "accuracy_columns", "standard_used", "accuracy_rows"]
@@ -77,8 +78,9 @@ def accuracy_rows(grade, used):
                            standard_given=used != "", standard_match=col["standard"] == used)
 
 
-class Cells:
-    """One axis of the workbook as an evaluation of :func:`leadscrew.model.declare`.
+class Cells(Evaluation):
+    """One axis of the workbook as an evaluation of :func:`leadscrew.model.declare`, in Excel
+    formulas (:class:`leadscrew.evaluations.Evaluation` says what each method gives).
 
     ``axis`` is the workbook's sheet set of one axis
     (:class:`leadscrew.excel.calculation.AxisSheets`): its ``q()`` writes a named quantity
@@ -150,19 +152,10 @@ class Cells:
     def check(self, key, value, limit, kind, source=""):
         self.checks[key] = (Expr.wrap(value), None if limit is None else Expr.wrap(limit))
 
-    def note(self, key, text):
-        pass                         # the report's text, note included, is written
-
-    def drive(self, torque, motor_speed, load_inertia):
-        pass
-
     # -- inputs
     def static(self, name):
         group, field = name.split(".")
         return getattr(self.groups[group], field)
-
-    def given(self, name):
-        return self.static(name) is not None
 
     def has(self, group):
         return self.groups[group] is not None

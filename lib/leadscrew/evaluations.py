@@ -1,8 +1,24 @@
-"""The declaration's evaluations in numbers: one design in floats (:class:`Report`, the
-sizing report) and every screened candidate in numpy arrays (:class:`Candidates`, the
-catalogue screen). The third, the workbook's cells, is :class:`leadscrew.cells.Cells`.
+"""How the declaration of the sizing is evaluated: the one interface (:class:`Evaluation`) and
+its evaluations in numbers.
+
+:func:`leadscrew.model.declare` states every quantity and check once, on an *evaluation*: an
+object with the methods of :class:`Evaluation`, which say what an input is and what to do with
+each quantity and check. Three evaluations implement it:
+
+* :class:`DesignEvaluation`: one design in floats, the sizing report
+  (:func:`leadscrew.sizing.size_axis`);
+* :class:`Candidates`: every screened candidate at once in numpy arrays, the catalogue screen
+  (:func:`leadscrew.selection.screen`);
+* :class:`leadscrew.cells.Cells`: the workbook's cells, each an Excel formula of named cells
+  that stores its value (:mod:`leadscrew.excel`).
+
+The two evaluations in numbers share the phase table and the inputs that are the same for every
+candidate (:class:`_Numbers`). ``tests/test_evaluations.py`` checks that every name
+``declare()`` calls on its evaluation is declared on :class:`Evaluation` and that each of the
+three implements every abstract method.
 """
 
+import abc
 import functools
 import math
 import os
@@ -18,7 +34,321 @@ from .model import DERIVED, ORDER, SENSE
 from .results import Quantity
 from .supports import end_fixity_factor
 
-__all__ = ["Evaluation", "Report", "Candidates", "CandidateValues", "grid_blocks"]
+__all__ = ["Evaluation", "DesignEvaluation", "Candidates", "CandidateValues", "grid_blocks"]
+
+
+def _not_given(evaluation, method):
+    """The message of an evaluation that does not give ``method`` of :class:`Evaluation`."""
+    return (f"{type(evaluation).__name__} does not implement Evaluation.{method}(), which "
+            f"leadscrew.model.declare() calls on its evaluation (the interface and what each "
+            f"evaluation gives: leadscrew.evaluations.Evaluation)")
+
+
+class Evaluation(abc.ABC):
+    """What :func:`leadscrew.model.declare` asks of its evaluation ``ev``: the interface that
+    :class:`DesignEvaluation` (floats, one design), :class:`Candidates` (numpy arrays, every
+    screened candidate) and :class:`leadscrew.cells.Cells` (Excel formulas, the workbook)
+    implement.
+
+    A *value* is what the declaration computes with: a float in the report, an array in the
+    candidates (shape (screws, 1) for a value of the screw alone, (1, mountings) for one of the
+    mounting, (screws, mountings) for both; a phase column adds a last axis of phases), an
+    :class:`leadscrew.formula.Expr` in the workbook (a formula that carries its value). The
+    kernels (:mod:`leadscrew.formula`) take any of the three. A *condition* is a value of
+    comparisons (``x > 0``, ``either``, ``both``); inside the declaration it decides a branch
+    through :meth:`only` (per candidate) or :meth:`any`/:meth:`all`, never a plain ``if``.
+
+    Every method below is abstract (each evaluation implements it) except the ones that only
+    some evaluations need, whose default here is the answer of the others: :meth:`sheet`,
+    :meth:`section` and :meth:`step` (only the workbook places cells), :meth:`given` (the same
+    for all three), :meth:`note` and :meth:`drive` (only the report keeps them). An abstract
+    method called on an evaluation that does not override it raises NotImplementedError.
+    """
+
+    # -- placing cells: the workbook's layout -------------------------------------------------
+    def sheet(self, title, subtitle=""):
+        """Start the calculation sheet ``title`` (with ``subtitle`` under its heading) for what
+        follows; ``"Phases"`` is the duty cycle's own sheet. Returns None.
+
+        * report, candidates: nothing (the default here).
+        * workbook: the sheet is made when its first cell is written (a branch that declares
+          nothing leaves no empty sheet); ``"Phases"`` writes onto the Phases sheet.
+        """
+
+    def section(self, text):
+        """A subheading ``text`` over what follows on the current sheet. Returns None.
+
+        * report, candidates: nothing (the default here).
+        * workbook: written above the next cell of the sheet (none if no cell follows).
+        """
+
+    def step(self, key, kind, text, value):
+        """An intermediate ``value`` the workbook shows in a cell of its own, named ``key``
+        (``kind``: its unit kind, :data:`leadscrew.units.KINDS`; ``text``: what it is); not
+        a result of the report. Returns the value to compute on with.
+
+        * report, candidates: ``value`` itself, not kept (the default here).
+        * workbook: the named cell, written with its formula and value; returns the
+          expression of its name.
+        """
+        return value
+
+    # -- inputs --------------------------------------------------------------------------------
+    @abc.abstractmethod
+    def value(self, name):
+        """The input ``name`` (``"group.field"``, after the dataclasses of a design:
+        ``"screw.lead"``; or a derived input of the screw, :data:`leadscrew.model.DERIVED`) as
+        a value; None for an optional input that is not given.
+
+        * report: the design's number (a derived input computed from the screw).
+        * candidates: the design's number, except that a field of the screw is an array
+          (screws, 1) (NaN where a screw has none) and the mounting's fields (the supports,
+          the buckling length, the speed span) an array (1, mountings).
+        * workbook: the expression of the input's defined name on the Inputs sheet; a derived
+          input is a formula written into a cell of its own on first use (the material's
+          properties and the accuracy class looked up on Tables, the efficiencies), or the
+          library's number where its table is not in the book (the nut's limits, the preload
+          limit).
+        """
+        raise NotImplementedError(_not_given(self, "value"))
+
+    @abc.abstractmethod
+    def text(self, name):
+        """The input ``name`` as a text to compare (``ev.text("screw.kind") == "ball"`` is a
+        condition) or to write into a check's source; as :meth:`value`.
+
+        * report: the design's text.
+        * candidates: the design's text, an object array of the screws' or the mountings'
+          texts for a field of the screw or the mounting.
+        * workbook: the expression of its Inputs cell (a comparison is a formula).
+        """
+        raise NotImplementedError(_not_given(self, "text"))
+
+    @abc.abstractmethod
+    def static(self, name):
+        """The design's own value of the input ``name``, the same for every candidate and
+        never a formula (for a text of the report, or a branch of the declaration itself).
+
+        * report, candidates, workbook: the field of the design's dataclass.
+        """
+        raise NotImplementedError(_not_given(self, "static"))
+
+    def given(self, name):
+        """Whether the optional input ``name`` is given: a bool, the same for every candidate
+        (a plain ``if`` of the declaration).
+
+        * report, candidates, workbook: ``static(name) is not None`` (the default here).
+        """
+        return self.static(name) is not None
+
+    @abc.abstractmethod
+    def flag(self, name):
+        """The yes/no input ``name`` as a condition.
+
+        * report, candidates: a bool.
+        * workbook: the formula ``name="yes"`` (the Inputs cell reads yes or no).
+        """
+        raise NotImplementedError(_not_given(self, "flag"))
+
+    @abc.abstractmethod
+    def has(self, group):
+        """Whether the design has the optional group of inputs ``group`` (``"motor"``): a
+        bool, the same for every candidate.
+
+        * report, candidates, workbook: the design's group is not None.
+        """
+        raise NotImplementedError(_not_given(self, "has"))
+
+    @abc.abstractmethod
+    def lookup(self, name):
+        """A factor looked up in a table by the inputs; ``name`` is
+        ``"reliability_factor"`` (a1 of ``requirements.reliability``, ISO 3408-5), the one
+        the declaration has.
+
+        * report, candidates: the number (:func:`leadscrew.life.reliability_factor`).
+        * workbook: a LOOKUP formula in the Tables sheet's reliability table.
+        """
+        raise NotImplementedError(_not_given(self, "lookup"))
+
+    @abc.abstractmethod
+    def fixity(self, supports, kind, missing=False):
+        """The end-fixity factor for ``kind`` (``"buckling"`` or ``"critical_speed"``) of the
+        supports of the installation field ``supports`` (``"buckling_supports"`` or
+        ``"speed_supports"``), in the convention the installation uses. A convention without
+        that factor raises :class:`leadscrew.errors.InputError`; with ``missing`` it gives
+        "none" instead (test it with :meth:`known`).
+
+        * report: the float (None where missing).
+        * candidates: an array (1, mountings), one factor per support pair (NaN where
+          missing).
+        * workbook: a LOOKUP formula in the Tables sheet's fixity table, with its value
+          (None where missing).
+        """
+        raise NotImplementedError(_not_given(self, "fixity"))
+
+    # -- the duty cycle's phase table ----------------------------------------------------------
+    @abc.abstractmethod
+    def phase(self, name):
+        """The column ``name`` of the phase table, one value per phase: ``"force"``,
+        ``"time"``, ``"distance"``, ``"direction"``, ``"acceleration"``, ``"max_speed"``, or
+        a column :meth:`phase_column` computed before.
+
+        * report, candidates: an array (phases,).
+        * workbook: the expression of the column's range on the Phases sheet, with its values.
+        """
+        raise NotImplementedError(_not_given(self, "phase"))
+
+    @abc.abstractmethod
+    def phase_column(self, key, fn):
+        """A new column ``key`` of the phase table: ``fn(columns)``, where ``columns`` are the
+        phase's values by name (the table's own, and the columns computed before). Returns
+        the column, as :meth:`phase` will.
+
+        * report, candidates: ``fn`` of the whole columns at once (the candidates' values
+          broadcast with :meth:`per_phase`).
+        * workbook: ``fn`` of each phase's row of cells, written row by row into the Phases
+          sheet's column ``key`` (:data:`leadscrew.cells.PHASE_COLUMNS`); the range's
+          expression.
+        """
+        raise NotImplementedError(_not_given(self, "phase_column"))
+
+    @abc.abstractmethod
+    def per_phase(self, x):
+        """The value ``x`` made to combine with a phase column, one value per phase.
+
+        * report, workbook: ``x`` (a float broadcasts; a cell stands in each row's formula).
+        * candidates: ``x`` with a last axis for the phases, ``x[..., None]``.
+        """
+        raise NotImplementedError(_not_given(self, "per_phase"))
+
+    # -- conditions and values -----------------------------------------------------------------
+    @abc.abstractmethod
+    def known(self, x):
+        """Whether the value ``x`` is a number (not None, not NaN, not a cell's n/a): a
+        condition.
+
+        * report: ``x is not None``.
+        * candidates: per candidate, not NaN (False for None).
+        * workbook: the formula ISNUMBER(x) (False for None).
+        """
+        raise NotImplementedError(_not_given(self, "known"))
+
+    @abc.abstractmethod
+    def any(self, cond):
+        """Whether some candidate meets the condition ``cond``: a bool, for a plain ``if``.
+
+        * report: ``bool(cond)``.
+        * candidates: ``np.any(cond)``.
+        * workbook: the design's own value of the condition.
+        """
+        raise NotImplementedError(_not_given(self, "any"))
+
+    @abc.abstractmethod
+    def all(self, cond):
+        """Whether every candidate meets the condition ``cond``: a bool, for a plain ``if``.
+
+        * report: ``bool(cond)``.
+        * candidates: ``np.all(cond)``.
+        * workbook: the design's own value of the condition.
+        """
+        raise NotImplementedError(_not_given(self, "all"))
+
+    @abc.abstractmethod
+    def fill(self, x, default):
+        """``x`` where it is a number, else ``default`` (a value used only where it is known,
+        kept finite elsewhere; None counts as not known).
+
+        * report: ``default`` if ``x`` is None, else ``x``.
+        * candidates: ``np.where(np.isnan(x), default, x)``.
+        * workbook: the formula IF(ISNUMBER(x), x, default) with x's value.
+        """
+        raise NotImplementedError(_not_given(self, "fill"))
+
+    @abc.abstractmethod
+    def choose(self, cond, a, b):
+        """``a`` where the condition ``cond`` holds, else ``b`` (two texts: "yes", "no").
+
+        * report: ``a`` or ``b``.
+        * candidates: None (a text per candidate is not kept).
+        * workbook: the formula IF(cond, a, b).
+        """
+        raise NotImplementedError(_not_given(self, "choose"))
+
+    @abc.abstractmethod
+    def pick(self, options, index):
+        """``options[index]``, for a computed ``index`` (a value 0, 1, ...).
+
+        * report: the option at ``index`` rounded.
+        * candidates: None (a text per candidate is not kept).
+        * workbook: the formula CHOOSE(index + 1, options...).
+        """
+        raise NotImplementedError(_not_given(self, "pick"))
+
+    @abc.abstractmethod
+    def only(self, cond, otherwise=None):
+        """A context manager: what is declared inside holds only where the condition ``cond``
+        holds. It yields whether any candidate is left; the body declares under ``if on:``.
+        ``otherwise`` (a text, or a function giving an expression) is what a cell says where
+        ``cond`` does not hold.
+
+        * report: yields ``bool(cond)``.
+        * candidates: narrows the mask of candidates (inside an outer :meth:`only`, both
+          hold): a quantity or margin declared inside is NaN where ``cond`` does not hold;
+          yields whether any candidate is left.
+        * workbook: yields the design's own value of ``cond``; with ``otherwise``, each cell
+          written inside is IF(cond, formula, otherwise), live for any edit of the inputs.
+        """
+        raise NotImplementedError(_not_given(self, "only"))
+
+    # -- results -------------------------------------------------------------------------------
+    @abc.abstractmethod
+    def quantity(self, key, kind, text, value):
+        """A result of the sizing: ``key`` (its JSON key and the workbook's defined name),
+        ``kind`` (its unit kind, :data:`leadscrew.units.KINDS`), ``text`` (what it is) and its
+        ``value`` (a number or a text). Returns the value to compute on with.
+
+        * report: kept as a :class:`leadscrew.results.Quantity` of ``key``; returns the float
+          (or the text).
+        * candidates: kept in :attr:`Candidates.values` (NaN where an :meth:`only` leaves a
+          candidate out); a text or None is not kept; returns ``value``.
+        * workbook: written into the named cell ``key`` with its formula, its value and the
+          report's text, and compared with the report's value; returns the expression of the
+          cell's name.
+        """
+        raise NotImplementedError(_not_given(self, "quantity"))
+
+    @abc.abstractmethod
+    def check(self, key, value, limit, kind, source=""):
+        """The check ``key`` of :data:`leadscrew.model.CHECK_DECLARATIONS`: ``value`` against
+        ``limit`` (None: shown, not judged), in the unit kind ``kind``; ``source`` is the
+        basis the report gives, a text or a function giving it (called only by the report).
+        Returns None.
+
+        * report: a :class:`leadscrew.results.Check` (its margin in the declared sense).
+        * candidates: the margin per candidate (NaN where an :meth:`only` leaves a candidate
+          out), for a check asked for that has a limit.
+        * workbook: the value's and the limit's expressions, kept for the Checks sheet.
+        """
+        raise NotImplementedError(_not_given(self, "check"))
+
+    def note(self, key, text):
+        """Add ``text()`` (a function giving a text) to the text of the quantity ``key``
+        declared before. Returns None.
+
+        * report: appended to the quantity's text.
+        * candidates: nothing (the default here).
+        * workbook: nothing (the default here): the cell is written with the report's text,
+          the note included.
+        """
+
+    def drive(self, torque, motor_speed, load_inertia):
+        """The drive's phase columns (the motor ``torque`` and ``motor_speed`` per phase) and
+        the ``load_inertia`` at the motor, for the drive's summary. Returns None.
+
+        * report: kept as the report's :class:`leadscrew.drive.DriveResult` (with the rotor
+          inertia and the peak acceleration at the motor).
+        * candidates, workbook: nothing (the default here).
+        """
 
 
 class _Columns(dict):
@@ -33,10 +363,10 @@ class _Columns(dict):
         return self.evaluation.phase(name)
 
 
-class Evaluation:
-    """What :func:`leadscrew.model.declare` asks of an evaluation of one axis case, the same
-    for :class:`Report` and :class:`Candidates`: the duty cycle's phase table, the inputs
-    that are the same for every candidate, and nothing for the workbook's layout."""
+class _Numbers(Evaluation):
+    """What the two evaluations in numbers share (:class:`DesignEvaluation` and
+    :class:`Candidates`): the duty cycle's phase table as arrays, the inputs that are the same
+    for every candidate, and nothing of the workbook's layout."""
 
     def __init__(self, design, table):
         self.design = design
@@ -65,21 +395,7 @@ class Evaluation:
         self._phases[key] = fn(columns)
         return self._phases[key]
 
-    # what only the workbook uses
-    def sheet(self, title, subtitle=""):
-        pass
-
-    def section(self, text):
-        pass
-
-    @staticmethod
-    def step(key, kind, text, value):
-        return value
-
     # inputs that are the same for every candidate
-    def given(self, name):
-        return self.static(name) is not None
-
     def static(self, name):
         group, field = name.split(".")
         return getattr(getattr(self.design, group), field)
@@ -95,7 +411,7 @@ class Evaluation:
         return getattr(self.design, group) is not None
 
 
-class Report(Evaluation):
+class DesignEvaluation(_Numbers):
     """One design in floats (:func:`leadscrew.sizing.size_axis`): the quantities by key, the
     checks in the declared order, the drive's phase torques."""
 
@@ -184,7 +500,12 @@ class Report(Evaluation):
             max(abs(p.acceleration * 2 * math.pi / lead * gear) for p in self.table))
 
 
-class Candidates(Evaluation):
+#: the float evaluation by its former name (it evaluates, the report is
+#: :class:`leadscrew.results.SizingReport`), for the tests and scripts written before
+Report = DesignEvaluation
+
+
+class Candidates(_Numbers):
     """Every candidate at once, as numpy arrays (:func:`leadscrew.selection.screen`).
 
     The candidates are the grid ``screws`` × ``supports`` pairs × ``spans`` (buckling length,
@@ -330,12 +651,6 @@ class Candidates(Evaluation):
         """The (candidates, checks) margin table: column ``j`` is check ``keys[j]``, NaN where
         it does not apply (:meth:`CandidateValues.table`)."""
         return self.checked.table(self.keys)
-
-    def note(self, key, text):
-        pass
-
-    def drive(self, torque, motor_speed, load_inertia):
-        pass
 
 
 def _columns_of(screws, stroke):

@@ -17,7 +17,7 @@ import numpy as np
 
 from .drive import Motor
 from .errors import InputError
-from .evaluations import Report
+from .evaluations import DesignEvaluation
 from .inputs import Installation, Requirements, Screw, thread_mean_diameter  # noqa: F401
 from .model import declare
 from .motion import Axis, MoveProfile, phases
@@ -93,7 +93,7 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
     check_fits(screw.length, profile.stroke, installation.buckling_length,
                installation.speed_span)
     design = Design(axis, profile, screw, installation, motor, req)
-    evaluation = Report(design, phases(axis, profile, screw.lead), declared_check)
+    evaluation = DesignEvaluation(design, phases(axis, profile, screw.lead), declared_check)
     declare(evaluation)
     return SizingReport(name, evaluation.ordered_checks, evaluation.quantities,
                         evaluation.table, evaluation.drive_result)
