@@ -1,8 +1,8 @@
 """The declaration's evaluations in numbers (leadscrew.evaluations): one design in floats
-(DesignEvaluation) and every candidate of a screen in numpy arrays (Candidates), with the compact
-candidate values (CandidateValues) and the blocks a large screen is cut in (grid_blocks); and
-the one interface (Evaluation) that these two and the workbook's cells (leadscrew.cells.Cells)
-implement, against what declare() calls."""
+(DesignEvaluation) and every candidate of a screen in numpy arrays (Candidates), with the
+compact candidate values (CandidateValues) and the blocks a large screen is cut in
+(grid_blocks); and the one interface (Evaluation) that these two and the workbook's cells
+(leadscrew.cells.Cells) implement, against what declare() calls."""
 
 import ast
 import inspect
@@ -37,8 +37,9 @@ def evaluated(ax, cls, *args):
 
 @pytest.mark.parametrize("stem", ["thk_transfer", "vertical_axis", "article_acme"])
 def test_a_report_evaluation_orders_its_checks_as_declared(stem):
-    """DesignEvaluation keeps the checks in the order of CHECK_DECLARATIONS, whatever order declare()
-    evaluates them in, each a Check whose margin is margins.margin of its value and limit."""
+    """DesignEvaluation keeps the checks in the order of CHECK_DECLARATIONS, whatever order
+    declare() evaluates them in, each a Check whose margin is margins.margin of its value and
+    limit."""
     ev = evaluated(axis_case(stem), DesignEvaluation, declared_check)
     ordered = [c.key for c in ev.ordered_checks]
     assert ordered == sorted(ordered, key=KEYS.index)

@@ -67,19 +67,21 @@ class Evaluation(abc.ABC):
 
     # -- placing cells: the workbook's layout -------------------------------------------------
     def sheet(self, title, subtitle=""):
-        """Start the calculation sheet ``title`` (with ``subtitle`` under its heading) for what
-        follows; ``"Phases"`` is the duty cycle's own sheet. Returns None.
+        """Start the section ``title`` of the workbook's Calculation sheet (``subtitle``: the
+        line under its heading) for what follows; ``"Phases"`` is the duty cycle's own sheet,
+        Phases. Returns None.
 
         * report, candidates: nothing (the default here).
-        * workbook: the sheet is made when its first cell is written (a branch that declares
-          nothing leaves no empty sheet); ``"Phases"`` writes onto the Phases sheet.
+        * workbook: the section is started when its first cell is written (a branch that
+          declares nothing leaves no empty section); ``"Phases"`` writes onto the Phases sheet.
         """
 
     def section(self, text):
-        """A subheading ``text`` over what follows on the current sheet. Returns None.
+        """A sub-heading ``text`` over what follows in the current section. Returns None.
 
         * report, candidates: nothing (the default here).
-        * workbook: written above the next cell of the sheet (none if no cell follows).
+        * workbook: a bold row above the next cell written (none if no cell follows before
+          the next sub-heading or section).
         """
 
     def step(self, key, kind, text, value):

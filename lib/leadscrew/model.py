@@ -7,13 +7,21 @@ is computed from) and each check (value, limit and the declared sense of
 rating life, an axis without a motor no drive checks). It runs on an *evaluation*, which says
 what the inputs are and what to do with each quantity and check:
 
-* :class:`leadscrew.evaluations.Report` evaluates one design in floats:
+* :class:`leadscrew.evaluations.DesignEvaluation` evaluates one design in floats:
   :func:`leadscrew.sizing.size_axis`.
 * :class:`leadscrew.evaluations.Candidates` evaluates numpy arrays over every screened
   candidate (screw × support pair × spans): :func:`leadscrew.selection.screen`.
 * :class:`leadscrew.cells.Cells` writes the workbook's Calculation sheet (a section for each
-  ``ev.sheet``), each quantity a named cell whose formula is the kernel written with cell
-  names (:mod:`leadscrew.excel`).
+  ``ev.sheet``, a sub-heading for each ``ev.section``), each quantity a named cell whose
+  formula is the kernel written with cell names (:mod:`leadscrew.excel`).
+
+What an evaluation must give is one interface, :class:`leadscrew.evaluations.Evaluation`:
+each of its methods says what it takes and returns and how each of the three gives it.
+
+:func:`declare` is split by the workbook's sections and sub-headings, one function each
+(``_thrust``, ``_column_buckling``, ``_critical_speed``, ``_life``, ``_drive`` ...), each
+naming its sources; it calls them in the order of the workbook's cells, and what one section
+computes for a later one is its return value, passed on as an argument.
 
 All three run the same declaration through the same kernels (:mod:`leadscrew.formula`), so a
 candidate's margins and the workbook's cells are those of the report by construction, and a
@@ -163,8 +171,10 @@ DERIVED = {
 
 
 def declare(ev):
-    """Every quantity and check of a sizing, on the evaluation ``ev`` (:class:`Report`,
-    :class:`Candidates` or the workbook's cells).
+    """Every quantity and check of a sizing, on the evaluation ``ev`` (an
+    :class:`leadscrew.evaluations.Evaluation`: :class:`~leadscrew.evaluations.DesignEvaluation`,
+    :class:`~leadscrew.evaluations.Candidates` or the workbook's
+    :class:`~leadscrew.cells.Cells`), section by section in the workbook's order.
 
     ``ev.quantity`` is a result of the sizing (the report lists it); ``ev.step`` an
     intermediate the workbook shows in its own cell; ``ev.check`` a check of
@@ -173,27 +183,59 @@ def declare(ev):
     through ``ev.only`` (per candidate in the screen) or ``ev.any``/``ev.given`` (the same for
     every candidate); no plain ``if`` on a computed value.
 
+    Each section is a function of its own (``_thrust``, ``_column_buckling`` ...) that reads its
+    inputs from ``ev`` and takes what an earlier section computed as arguments; the order
+    below is the order of the workbook's cells (a derived input's cells are written where it
+    is first asked for).
+
     References
     ----------
     .. [1] Machine Design (2009), "Choosing the Best Lead Screw for a Linear Motion Application".
     .. [2] THK General Catalog, Ball Screw, "Selecting a ball screw" (procedure and example).
     .. [3] HIWIN Ball Screws Technical Information, design procedure.
     """
-    v, q, step, check = ev.value, ev.quantity, ev.step, ev.check
-    F, t, dist = ev.phase("force"), ev.phase("time"), ev.phase("distance")
-    direction = ev.phase("direction")
-    per = ev.per_phase
-    lead = v("screw.lead")
-    d = v("screw.root_diameter")
-    mass = v("axis.mass")
-    ball = ev.text("screw.kind") == "ball"
-    thread = ev.text("screw.kind") != "ball"
-    article = ev.text("installation.form") == "article"
+    _duty_cycle(ev)
+    # the Thrust section: thrust, material, column buckling, efficiency, holding, stiffness
+    peak = _thrust(ev)
+    E = _material(ev)
+    f_speed, K_buckling = _column_buckling(ev, peak, E)
+    _root_section(ev, peak)
+    _static_safety(ev, peak)
+    eta, eta2, preload_T = _efficiency(ev)
+    _holding_and_backlash(ev, eta2)
+    stiff, k_axis = _stiffness(ev, peak, E)
+    # the Speed section
+    w_max = _critical_speed(ev, peak, E, f_speed, K_buckling)
+    _dn_limit(ev, w_max)
+    # the nut: a ball nut's life (the Life section), a thread nut's rating and flanks (Nut)
+    _life(ev)
+    _nut_rating(ev, peak)
+    _nut(ev, peak, w_max)
+    _accuracy(ev, peak, stiff, k_axis)
+    if not ev.has("motor"):
+        return
+    # the Drive section
+    peak_torque = _drive(ev, eta, eta2, preload_T)
+    _resolution(ev)
+    _windup(ev, peak_torque)
 
+
+def _duty_cycle(ev):
+    """The Phases sheet: the cycle time of the duty cycle (the phase table is the
+    evaluation's, :mod:`leadscrew.motion`)."""
     ev.sheet("Phases")
-    q("cycle_time", "time", "round-trip time with dwells", cycle_time(t))
+    ev.quantity("cycle_time", "time", "round-trip time with dwells",
+                cycle_time(ev.phase("time")))
 
-    # --- thrust: buckling, the root section, static safety ----------------------------------
+
+def _thrust(ev):
+    """The Calculation sheet's Thrust section, its head: the peak and the RMS (continuous)
+    thrust of the cycle and their ratio. Returns the peak force.
+
+    Sources: Machine Design (2009), section Thrust; THK, "Selecting a ball screw" (axial
+    loads per phase)."""
+    F, t = ev.phase("force"), ev.phase("time")
+    q = ev.quantity
     ev.sheet("Thrust", "Peak and continuous thrust, column buckling, root section, static "
              "safety")
     peak = q("peak_force", "force", "largest axial force of the cycle", peak_abs(F))
@@ -201,8 +243,29 @@ def declare(ev):
             time_rms(F, t))
     if ev.any(rms > 0):                       # no ratio to a cycle without force
         q("peak_to_rms", "ratio", "peak / continuous thrust", _ratio(peak, rms))
+    return peak
+
+
+def _material(ev):
+    """The Material sub-heading (Thrust section): the screw material's modulus (the workbook
+    looks the material's properties up on Tables, :func:`leadscrew.data.material`). Returns
+    it."""
     ev.section("Material")
-    E = v("screw.modulus")
+    return ev.value("screw.modulus")
+
+
+def _column_buckling(ev, peak, E):
+    """The Column buckling sub-heading (Thrust section): the convention and the end-fixity
+    factors, the buckling constant and the permissible column load of the buckling length,
+    checked against the peak force ``peak``; ``E`` is the screw's modulus. Returns the
+    critical-speed fixity factor and the buckling constant, for the speed.
+
+    Sources: Machine Design (2009), section Thrust (the article's constant and factors);
+    Timoshenko & Gere, Theory of Elastic Stability (Euler); THK, "Permissible axial load"
+    (:mod:`leadscrew.thrust`, :mod:`leadscrew.supports`)."""
+    v, step = ev.value, ev.step
+    d = v("screw.root_diameter")
+    article = ev.text("installation.form") == "article"
     ev.section("Column buckling")
     step("convention_used", "text", "factor set used (Euler form: exact theory for 'article')",
          convention_used(ev.text("installation.form"), ev.text("installation.convention")))
@@ -214,34 +277,75 @@ def declare(ev):
                       "psi; Euler: π³E/64)", where(article, ARTICLE_BUCKLING_CONSTANT,
                                                    euler_constant(E)))
     safety = v("installation.buckling_safety")
-    Pb = q("buckling_load", "force", "permissible compressive load (buckling, with safety)",
-           permissible_column_load(K_buckling, f_buckling, d, v("installation.buckling_length"),
-                                   safety))
-    check("buckling", peak, Pb, "force", lambda: (
+    Pb = ev.quantity("buckling_load", "force", "permissible compressive load (buckling, with "
+                     "safety)", permissible_column_load(K_buckling, f_buckling, d,
+                                                        v("installation.buckling_length"),
+                                                        safety))
+    ev.check("buckling", peak, Pb, "force", lambda: (
         f"{ev.text('installation.form')} form, {ev.text('installation.convention')} factors, "
         f"{end_supports(ev.text('installation.buckling_supports'))}, S = {safety:g}"))
-    stress = v("requirements.allowable_stress")
-    P2 = q("root_section_load", "force", "permissible load of the root section",
-           root_load(stress, d))
-    check("root_section", peak, P2, "force", lambda: f"σ = {stress / 1e6:g} MPa")
-    with ev.only(ball) as on:
+    return f_speed, K_buckling
+
+
+def _root_section(ev, peak):
+    """The root section's permissible load at the allowable stress, checked against the peak
+    force ``peak`` (under the Column buckling sub-heading).
+
+    Sources: THK, "Permissible tensile/compressive load" (:func:`leadscrew.thrust.root_load`)."""
+    stress = ev.value("requirements.allowable_stress")
+    P2 = ev.quantity("root_section_load", "force", "permissible load of the root section",
+                     root_load(stress, ev.value("screw.root_diameter")))
+    ev.check("root_section", peak, P2, "force", lambda: f"σ = {stress / 1e6:g} MPa")
+
+
+def _static_safety(ev, peak):
+    """A ball screw's static safety factor C0a / Fmax at the peak force ``peak``, checked
+    against the required one, and the static rating that one needs (under the Column
+    buckling sub-heading).
+
+    Sources: THK, "Static safety factor"; ISO 3408-5 (:func:`leadscrew.thrust.static_safety`)."""
+    v, q = ev.value, ev.quantity
+    with ev.only(ev.text("screw.kind") == "ball") as on:
         if on:
             need = v("requirements.static_safety")
             fs = q("static_safety", "ratio", "static safety factor C0a / Fmax",
                    static_safety(v("screw.static_rating"), peak))
-            check("static_safety", fs, need, "ratio", "THK: >= 2 smooth, >= 5 with impact")
+            ev.check("static_safety", fs, need, "ratio", "THK: >= 2 smooth, >= 5 with impact")
             q("required_static_rating", "force", "static rating the required static safety "
               "needs", _required_static_rating(peak, need))
 
-    ev.section("Efficiency")
-    eta = q("efficiency", "ratio", "forward efficiency of the screw", v("screw.efficiency"))
-    eta2 = step("back_efficiency", "ratio", "backward efficiency η2 (given, or from the lead "
-                "angle and friction; <= 0: self-locking)", v("screw.back_efficiency"))
-    preload = v("screw.preload")
-    preload_T = q("preload_torque", "torque", "preload drag torque",
-                  where(preload > 0, drag(preload, lead, preload_coefficient(eta, eta2)), 0.0))
 
-    # --- holding, backlash, stiffness -------------------------------------------------------
+def _efficiency(ev):
+    """The Efficiency sub-heading (Thrust section): the forward and backward efficiencies of
+    the screw and the preload's drag torque. Returns (forward efficiency, backward efficiency,
+    preload torque), for the holding and the drive.
+
+    Sources: THK, "Lead angle and efficiency"; Shigley's, power screws
+    (:mod:`leadscrew.threads`); HIWIN, preload torque (:func:`leadscrew.backlash.drag`)."""
+    v = ev.value
+    ev.section("Efficiency")
+    eta = ev.quantity("efficiency", "ratio", "forward efficiency of the screw",
+                      v("screw.efficiency"))
+    eta2 = ev.step("back_efficiency", "ratio", "backward efficiency η2 (given, or from the "
+                   "lead angle and friction; <= 0: self-locking)", v("screw.back_efficiency"))
+    preload = v("screw.preload")
+    preload_T = ev.quantity("preload_torque", "torque", "preload drag torque",
+                            where(preload > 0, drag(preload, v("screw.lead"),
+                                                    preload_coefficient(eta, eta2)), 0.0))
+    return eta, eta2, preload_T
+
+
+def _holding_and_backlash(ev, eta2):
+    """The Holding, backlash, stiffness sub-heading (Thrust section), first part: whether the
+    load keeps the nut on one flank and the backlash the axis then sees, the brake torque that
+    holds a vertical or inclined axis (``eta2``: the backward efficiency; self-locking at
+    <= 0), and the backlash check.
+
+    Sources: Machine Design (2009), section Backlash; ISO 230-2 (reversal value)
+    (:mod:`leadscrew.backlash`); THK, "Lead angle and efficiency" (reverse efficiency,
+    :func:`leadscrew.threads.holding`)."""
+    v, q, step, check = ev.value, ev.quantity, ev.step, ev.check
+    F, direction = ev.phase("force"), ev.phase("direction")
     ev.section("Holding, backlash, stiffness")
     sign = step("flank_sign", "ratio", "+1 / -1: every moving-phase force keeps one flank; 0: "
                 "the load reverses", flank_sign(F, direction ** 2))
@@ -254,14 +358,27 @@ def declare(ev):
         q("self_locking", "text", "holds the load without a brake",
           ev.choose(locks, "yes", "no"))
         weight = step("axis_weight", "force", "weight along the screw the brake holds",
-                      axis_weight(mass, v("axis.angle")))
+                      axis_weight(v("axis.mass"), v("axis.angle")))
         Th = q("holding_torque", "torque", "brake torque to hold the load at the screw",
-               holding(weight, lead, eta2, 1))
+               holding(weight, v("screw.lead"), eta2, 1))
         check("holding", Th, None, "torque",
               lambda: "self-locking" if locks else "back-drives: a brake is needed")
     if ev.given("requirements.backlash"):
         check("backlash", backlash, v("requirements.backlash"), "small_length",
               lambda: "load keeps one flank" if held != "none" else "load reverses on the nut")
+
+
+def _stiffness(ev, peak, E):
+    """The Holding, backlash, stiffness sub-heading, second part: the least shaft stiffness over
+    the nut's travel, the axial stiffness with the nut and the bearings in series, its lost
+    motion under the peak force ``peak``, and the axial natural frequency against the servo
+    bandwidth; ``E`` is the screw's modulus. Returns (whether a nut or bearing stiffness is
+    given, the axial stiffness or None), for the accuracy.
+
+    Sources: THK, "Axial rigidity of the screw shaft"; HIWIN, stiffness of the screw shaft;
+    Thomson & Dahleh, Theory of Vibration (Rayleigh) (:mod:`leadscrew.stiffness`)."""
+    v, q = ev.value, ev.quantity
+    d, mass = v("screw.root_diameter"), v("axis.mass")
     stroke = v("profile.stroke")
     span = v("installation.speed_span")
     k_nut, k_bearing = v("screw.nut_stiffness"), v("installation.bearing_stiffness")
@@ -276,9 +393,9 @@ def declare(ev):
     k_shaft = None
     with ev.only(either(stiff, bandwidth)) as on:
         if on:
-            k_shaft = step("shaft_stiffness", "stiffness", "least shaft stiffness over the nut "
-                           "travel (A·E/x; fixed-fixed A·E·L/(x·(L − x)))",
-                           least_shaft(E, d, near, far, span, both_held))
+            k_shaft = ev.step("shaft_stiffness", "stiffness", "least shaft stiffness over the "
+                              "nut travel (A·E/x; fixed-fixed A·E·L/(x·(L − x)))",
+                              least_shaft(E, d, near, far, span, both_held))
     with ev.only(stiff) as on:
         if on:
             k = where(ev.known(k_nut), in_series(k_shaft, ev.fill(k_nut, 1.0)), k_shaft)
@@ -294,10 +411,25 @@ def declare(ev):
                 "nut or bearing stiffness is given: an upper bound)",
                 natural_frequency_kernel(k_f, mass, spring_mass(
                     v("screw.density"), d, where(both_held, span, far))))
-        check("natural_frequency", f_n, v("requirements.servo_bandwidth"), "frequency",
-              lambda: "Rayleigh, m + m_s/3" + ("" if stiff else "; shaft alone (upper bound)"))
+        ev.check("natural_frequency", f_n, v("requirements.servo_bandwidth"), "frequency",
+                 lambda: "Rayleigh, m + m_s/3" + ("" if stiff else "; shaft alone (upper "
+                                                                   "bound)"))
+    return stiff, k_axis
 
-    # --- speed: whirl with the reader's letter's axial load, the DN limit -------------------
+
+def _critical_speed(ev, peak, E, f_speed, K_buckling):
+    """The Speed section: the top screw speed against the critical (whirl) speed with its
+    margin, and under the peak force ``peak`` (compressive) when the installation applies it
+    and the speed span has a buckling factor; ``E`` is the screw's modulus, ``f_speed`` the
+    critical-speed fixity factor and ``K_buckling`` the buckling constant of the column
+    buckling. Returns the top screw speed, for the DN limit and the nut.
+
+    Sources: Machine Design (2009), section Speed; Machinery's Handbook, "Critical speeds of
+    shafts"; Timoshenko, Young & Weaver and Bokaian (whirl under axial load)
+    (:mod:`leadscrew.speed`)."""
+    v, q, step = ev.value, ev.quantity, ev.step
+    lead, d = v("screw.lead"), v("screw.root_diameter")
+    article = ev.text("installation.form") == "article"
     ev.sheet("Speed", "Screw speed against the critical (whirl) speed and the ball-nut DN "
              "limit")
     w_max = q("max_screw_speed", "speed", "highest screw speed",
@@ -306,6 +438,7 @@ def declare(ev):
                    "4.76e6 rpm·in)", where(article, ARTICLE_SPEED_CONSTANT,
                                            beam_constant(E, v("screw.density"))))
     margin_ = v("installation.speed_margin")
+    span = v("installation.speed_span")
     Nc = q("critical_speed", "speed", "first critical speed (no margin)",
            whirl(K_speed, f_speed, d, span))
     N_ok = q("allowable_speed", "speed", "critical speed × margin", allowable(Nc, margin_))
@@ -354,16 +487,38 @@ def declare(ev):
             return f"{pct} of the lower of N_c and N_c under {peak:.4g} N, {sup}"
         return f"{pct} of N_c, {sup} (axial load not applied: {why()})"
 
-    check("critical_speed", w_max, limit, "speed", basis)
-    with ev.only(ball) as on:
-        if on:
-            dn_speed = q("dn_speed", "speed", "ball recirculation (DN) speed limit",
-                         dn(v("screw.dn_limit"), v("screw.ball_center_diameter")))
-            check("dn_limit", w_max, dn_speed, "speed",
-                  lambda: f"DN = {v('screw.dn_limit'):g} mm·rpm")
+    ev.check("critical_speed", w_max, limit, "speed", basis)
+    return w_max
 
-    # --- life of a ball nut, its preload; a thread nut's rating -----------------------------
-    with ev.only(ball) as on:
+
+def _dn_limit(ev, w_max):
+    """A ball nut's recirculation (DN) speed limit, checked against the top screw speed
+    ``w_max`` (in the Speed section).
+
+    Sources: THK, "DN value"; HIWIN, speed limits of ball nuts (:func:`leadscrew.speed.dn`)."""
+    v = ev.value
+    with ev.only(ev.text("screw.kind") == "ball") as on:
+        if on:
+            dn_speed = ev.quantity("dn_speed", "speed", "ball recirculation (DN) speed limit",
+                                   dn(v("screw.dn_limit"), v("screw.ball_center_diameter")))
+            ev.check("dn_limit", w_max, dn_speed, "speed",
+                     lambda: f"DN = {v('screw.dn_limit'):g} mm·rpm")
+
+
+def _life(ev):
+    """The Life section of a ball nut: the equivalent load of the duty cycle (a preloaded nut's
+    phase loads with the preload), the rating on the ISO basis, the rating life in
+    revolutions, hours and travel against the required life, the dynamic rating that one
+    needs, and the preload against its limit.
+
+    Sources: ISO 3408-5 (ratings, life, reliability factor); THK, "Service life"; HIWIN
+    §3.7.2, formulas F 3.7 (a preloaded nut) (:mod:`leadscrew.life`)."""
+    v, q, step, check = ev.value, ev.quantity, ev.step, ev.check
+    t, dist = ev.phase("time"), ev.phase("distance")
+    per = ev.per_phase
+    lead = v("screw.lead")
+    preload = v("screw.preload")
+    with ev.only(ev.text("screw.kind") == "ball") as on:
         if on:
             ev.sheet("Life", "Equivalent load and rating life (ISO 3408-5)")
             a1 = step("reliability_factor", "ratio", "reliability factor a1 (Tables)",
@@ -404,10 +559,31 @@ def declare(ev):
                 if on:
                     check("preload", preload, v("screw.preload_limit"), "force",
                           lambda: ev.text("screw.preload_method"))
+
+
+def _nut_rating(ev, peak):
+    """A thread nut's load rating, where one is given, checked against the peak force
+    ``peak`` (no cell of its own: the Checks sheet shows it).
+
+    Sources: the nut maker's rating (:attr:`leadscrew.inputs.Screw.nut_rating`)."""
+    v = ev.value
+    thread = ev.text("screw.kind") != "ball"
     with ev.only(both(thread, ev.known(v("screw.nut_rating")))) as on:
         if on:
-            check("nut_rating", peak, v("screw.nut_rating"), "force",
-                  lambda: ev.text("screw.nut_material") or "nut rating")
+            ev.check("nut_rating", peak, v("screw.nut_rating"), "force",
+                     lambda: ev.text("screw.nut_material") or "nut rating")
+
+
+def _nut(ev, peak, w_max):
+    """The Nut section of a thread nut of given length: the flank area, the bearing pressure
+    at the peak force ``peak``, the sliding speed at the top screw speed ``w_max``, PV, each
+    against the nut material's limit and the largest force that limit takes.
+
+    Sources: Shigley's, sec. 8-2 (the unrolled thread, bearing pressure); Thomson Linear,
+    "Pressure velocity (PV)" (:mod:`leadscrew.nuts`)."""
+    v, q, check = ev.value, ev.quantity, ev.check
+    lead = v("screw.lead")
+    thread = ev.text("screw.kind") != "ball"
     nut_length = v("screw.nut_length")
     with ev.only(both(thread, ev.known(nut_length))) as on:
         if on:
@@ -438,7 +614,16 @@ def declare(ev):
                     check("nut_pv", pv_nut, pv_allowed, "pv",
                           lambda: f"{ev.text('screw.nut_material')} nut")
 
-    # --- accuracy ----------------------------------------------------------------------------
+
+def _accuracy(ev, peak, stiff, k_axis):
+    """The Accuracy section, where an accuracy is required and the screw's class is found: the
+    positioning error budget at the end of the stroke (lead deviation, travel variation,
+    thermal growth, and the elastic lost motion at the peak force ``peak`` on the axial
+    stiffness ``k_axis``, none unless ``stiff``), worst case, against the requirement.
+
+    Sources: ISO 3408-3 (ep, vu); THK, "Accuracy of the Ball Screw"; HIWIN §3.5.3, thermal
+    expansion; ISO 230-2 (:mod:`leadscrew.accuracy`)."""
+    v, q = ev.value, ev.quantity
     if ev.given("requirements.accuracy"):
         ev.sheet("Accuracy", "Positioning error budget at the end of the stroke (the terms "
                  "grow along the travel); the class is looked up on Tables")
@@ -451,28 +636,40 @@ def declare(ev):
                        "mean travel line (0 for a transport class)", v("screw.travel_variation"))
                 growth = q("thermal_growth", "small_length", "thermal growth of the screw "
                            "over the stroke, α·ΔT·stroke",
-                           thermal(v("screw.expansion"), v("requirements.delta_t"), stroke))
+                           thermal(v("screw.expansion"), v("requirements.delta_t"),
+                                   v("profile.stroke")))
                 deflection = q("elastic_deflection", "small_length", "elastic lost motion at "
                                "the peak force, F/k (0 without an axial stiffness)",
                                where(stiff, elastic(peak, ev.fill(k_axis, 1.0)), 0.0))
                 worst = q("positioning_error", "small_length", "worst-case positioning error "
                           "over the stroke, |lead| + |variation| + |thermal| + |elastic|",
                           worst_case_varied(lead_dev, vu, growth, deflection))
-                check("accuracy", worst, v("requirements.accuracy"), "small_length",
-                      lambda: (f"class {ev.text('screw.accuracy_grade')}, "
-                               f"ΔT = {v('requirements.delta_t'):g} K"))
+                ev.check("accuracy", worst, v("requirements.accuracy"), "small_length",
+                         lambda: (f"class {ev.text('screw.accuracy_grade')}, "
+                                  f"ΔT = {v('requirements.delta_t'):g} K"))
 
-    # --- the drive ----------------------------------------------------------------------------
-    if not ev.has("motor"):
-        return
+
+def _drive(ev, eta, eta2, preload_T):
+    """The Drive section of an axis with a motor: the inertias at the motor, the motor's speed,
+    torque, power and energy per phase (the phase table's drive columns; ``eta`` and ``eta2``
+    the forward and backward efficiencies, ``preload_T`` the preload torque), the peak and RMS
+    torque, the top speed and the inertia ratio, each against the motor's. Returns the peak
+    motor torque, for the wind-up.
+
+    Sources: THK, "Studying the rotational torque" and the selection example; Shigley's, power
+    screws (raising and lowering torque) (:mod:`leadscrew.drive`)."""
+    v, q, check = ev.value, ev.quantity, ev.check
+    t = ev.phase("time")
+    per = ev.per_phase
+    lead, mass = v("screw.lead"), v("axis.mass")
     ev.sheet("Drive", "Inertia, motor torque per phase, peak and RMS torque, speed and power")
     gear = v("motor.gear_ratio")
     rotor = v("motor.rotor_inertia")
     Js = q("screw_inertia", "inertia", "screw inertia", v("screw.inertia"))
     J_load = q("load_inertia", "inertia", "inertia at the motor, rotor excluded",
                inertia_at_motor(v("motor.coupling_inertia"), Js, mass, lead, gear))
-    J_total = step("total_inertia", "inertia", "total inertia at the motor",
-                   total_inertia(rotor, J_load))
+    J_total = ev.step("total_inertia", "inertia", "total inertia at the motor",
+                      total_inertia(rotor, J_load))
     model = q("torque_model", "text", "drive torque model (physical: power flow; catalogue: "
               "THK's procedure)", ev.text("requirements.torque_model"))
     physical = where(model == "physical", 1, 0)
@@ -504,10 +701,31 @@ def declare(ev):
             check(key, value, v(limit), kind, "")
     if not no_rotor:
         check("inertia_ratio", ratio, v("motor.inertia_ratio_limit"), "ratio", "")
+    return Tp
+
+
+def _resolution(ev):
+    """The linear resolution per count of the motor's encoder (or steps), where one is
+    required and the motor's counts are given, against the requirement (in the Drive
+    section).
+
+    Sources: Machine Design (2009), section Resolution (:mod:`leadscrew.resolution`)."""
+    v = ev.value
     if ev.given("requirements.resolution") and ev.given("motor.counts_per_rev"):
-        res = q("resolution", "small_length", "linear resolution per count",
-                resolution(lead, v("motor.counts_per_rev"), v("motor.microsteps"), gear))
-        check("resolution", res, v("requirements.resolution"), "small_length", "")
-    q("windup_lost_motion", "small_length", "lost motion from shaft wind-up at peak torque over "
-      "the full length", windup_motion(Tp * gear, v("screw.length"), d,
-                                       v("screw.shear_modulus"), lead))
+        res = ev.quantity("resolution", "small_length", "linear resolution per count",
+                          resolution(v("screw.lead"), v("motor.counts_per_rev"),
+                                     v("motor.microsteps"), v("motor.gear_ratio")))
+        ev.check("resolution", res, v("requirements.resolution"), "small_length", "")
+
+
+def _windup(ev, peak_torque):
+    """The lost motion from the shaft's wind-up under the peak motor torque ``peak_torque``
+    (at the screw: times the gear ratio) over the screw's full length (in the Drive section).
+
+    Sources: Shigley's, eq. 4-35, θ = TL/GJ (:func:`leadscrew.resolution.windup_motion`)."""
+    v = ev.value
+    ev.quantity("windup_lost_motion", "small_length", "lost motion from shaft wind-up at peak "
+                "torque over the full length",
+                windup_motion(peak_torque * v("motor.gear_ratio"), v("screw.length"),
+                              v("screw.root_diameter"), v("screw.shear_modulus"),
+                              v("screw.lead")))
