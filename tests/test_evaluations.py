@@ -195,6 +195,18 @@ def test_every_name_declare_calls_on_its_evaluation_is_on_the_interface():
     assert not unused, "Evaluation declares what declare() never calls: " + ", ".join(unused)
 
 
+def test_declare_calls_every_section_and_each_names_its_sources():
+    """declare() is split by section: every other function of leadscrew.model that takes an
+    evaluation is one, called from declare() itself, with a docstring naming its sources."""
+    _, takers = called_on_the_evaluation(inspect.getsource(model))
+    sections = takers - {"declare"}
+    called = [node.func.id for node in ast.walk(ast.parse(inspect.getsource(model.declare)))
+              if isinstance(node, ast.Call) and isinstance(node.func, ast.Name)]
+    assert len(sections) >= 10 and sections <= set(called), sorted(sections - set(called))
+    for name in sorted(sections):
+        assert "Sources:" in (getattr(model, name).__doc__ or ""), name
+
+
 def test_every_method_of_the_interface_says_what_each_evaluation_gives():
     for name, fn in interface().items():
         doc = inspect.getdoc(fn) or ""

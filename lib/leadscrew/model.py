@@ -222,7 +222,10 @@ def declare(ev):
 
 def _duty_cycle(ev):
     """The Phases sheet: the cycle time of the duty cycle (the phase table is the
-    evaluation's, :mod:`leadscrew.motion`)."""
+    evaluation's).
+
+    Sources: THK, selection example "high-speed transfer equipment" (the phases of a round
+    trip) (:mod:`leadscrew.motion`)."""
     ev.sheet("Phases")
     ev.quantity("cycle_time", "time", "round-trip time with dwells",
                 cycle_time(ev.phase("time")))
@@ -248,8 +251,9 @@ def _thrust(ev):
 
 def _material(ev):
     """The Material sub-heading (Thrust section): the screw material's modulus (the workbook
-    looks the material's properties up on Tables, :func:`leadscrew.data.material`). Returns
-    it."""
+    looks the material's properties up on Tables). Returns it.
+
+    Sources: ``data/materials.csv`` (:func:`leadscrew.data.material`)."""
     ev.section("Material")
     return ev.value("screw.modulus")
 
