@@ -125,15 +125,20 @@ NO_LIMIT = {
 
 
 def declared_check_calls():
-    """``{key: [limit argument (ast node)]}`` of every ``check(...)`` call in
-    :func:`leadscrew.model.declare`, read from its source: a call with the key as a literal,
-    and a call with a loop variable, with the keys of the tuples the loop runs over."""
-    tree = ast.parse(inspect.getsource(model.declare))
+    """``{key: [limit argument (ast node)]}`` of every ``check(...)`` or ``ev.check(...)``
+    call in :mod:`leadscrew.model` (:func:`~leadscrew.model.declare` and the section functions
+    it calls), read from its source: a call with the key as a literal, and a call with a loop
+    variable, with the keys of the tuples the loop runs over."""
+    tree = ast.parse(inspect.getsource(model))
     calls = {}
 
     def is_check(node):
-        return (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
-                and node.func.id == "check")
+        if not isinstance(node, ast.Call):
+            return False
+        f = node.func
+        return (isinstance(f, ast.Name) and f.id == "check") or (
+            isinstance(f, ast.Attribute) and f.attr == "check"
+            and isinstance(f.value, ast.Name) and f.value.id == "ev")
 
     for node in ast.walk(tree):
         if is_check(node) and isinstance(node.args[0], ast.Constant):
