@@ -1,6 +1,7 @@
 """The workbook object (leadscrew.excel.book): cell writers that never turn text into a
-formula, references and defined names, and the hidden Tables sheet the formulas look up,
-whose numbers are checked here against their definitions."""
+formula, references and defined names, the sheets' layouts (kept beside openpyxl's worksheets,
+never on them), and the hidden Tables sheet the formulas look up, whose numbers are checked
+here against their definitions."""
 
 import math
 
@@ -8,8 +9,10 @@ import pytest
 from openpyxl import Workbook
 
 from leadscrew import InputError
-from leadscrew.excel.book import (UNKNOWN, Book, cell_ref, put_formula, put_number_or_text,
-                                  put_text, write_meta)
+from leadscrew.cases import example_cases, load_case
+from leadscrew.excel.book import (UNKNOWN, Book, Layout, cell_ref, put_formula,
+                                  put_number_or_text, put_text, write_meta)
+from leadscrew.excel.write import build_workbook
 from leadscrew.formula import Expr
 from leadscrew.motion import ORIENTATIONS
 
@@ -62,6 +65,31 @@ def test_references_and_names():
     book.name("my_name", cell_ref("Tables", "A", 1))
     with pytest.raises(InputError, match="^defined name: got 'my_name', is used twice"):
         book.name("my_name", cell_ref("Tables", "A", 2))
+
+
+def test_a_sheets_layout_is_kept_by_the_book_beside_its_worksheet():
+    book = Book()
+    ws = book.wb.create_sheet("Calc")
+    lay = book.layout(ws)
+    assert isinstance(lay, Layout) and book.layout(ws) is lay and book.layouts == {ws: lay}
+    assert (lay.ws, lay.title, lay.next, lay.blocks, lay.flow) == (ws, "Calc", 1, [], False)
+    assert not lay.takes_pages
+    lay.blocks.append(5)
+    assert lay.takes_pages and lay.cell(2, 3, 7.0) is ws["C2"] and ws["C2"].value == 7.0
+    assert set(vars(ws)) == set(vars(Workbook().active))
+
+
+@pytest.mark.parametrize("path", example_cases(), ids=lambda p: p.stem)
+def test_no_worksheet_carries_an_attribute_openpyxl_does_not_set(path):
+    """The writers' layout state (next row, page blocks, flow) is in the book's Layouts: an
+    exported workbook's objects have only the attributes a fresh openpyxl one has."""
+    case = load_case(path)
+    book = build_workbook(case.axes, {"name": case.name, "machine": case.machine})
+    fresh = Workbook()
+    assert set(vars(book.wb)) <= set(vars(fresh))
+    for ws in book.wb.worksheets:
+        assert set(vars(ws)) <= set(vars(fresh.active)), ws.title
+    assert set(book.layouts) <= set(book.wb.worksheets)
 
 
 def test_the_tables_sheet_is_hidden_and_holds_the_unit_sizes(book):

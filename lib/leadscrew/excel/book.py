@@ -1,9 +1,10 @@
 """The workbook object and what every sheet shares: the styles, the cell writers, the defined
-names and the Tables sheet.
+names, the sheets' layouts and the Tables sheet.
 
 :class:`Book` holds the openpyxl workbook, the library's value of every formula written
-(:attr:`Book.cache`, stored in the saved file by :mod:`leadscrew.excel.store`) and the
-hidden Tables sheet the formulas look up: unit sizes and labels, the end-fixity factors, the
+(:attr:`Book.cache`, stored in the saved file by :mod:`leadscrew.excel.store`), the
+:class:`Layout` of each sheet that keeps one (where its writers go on, where a printed page
+may break: never an attribute of openpyxl's worksheet) and the hidden Tables sheet the formulas look up: unit sizes and labels, the end-fixity factors, the
 materials, orientations, reliability factors, the choice lists of the drop-downs, the
 lead-accuracy classes and the case block that :func:`leadscrew.excel.read_case` reads back.
 """
@@ -118,8 +119,49 @@ def note_row(ws, row, text, last_col):
     return c
 
 
+class Layout:
+    """The layout state of one sheet while it is written, beside its openpyxl worksheet
+    ``ws`` (which carries nothing but what openpyxl itself sets):
+
+    ``next``
+        the first row free for the next writer (the Calculation sheet's sections and rows,
+        the Checks sheet's phase table, the cycle time and the charts under the checks);
+    ``blocks``
+        the first row of each block (a section with its heading, a group of fields): a
+        printed page may break before a block, never inside one (:mod:`.printing`);
+    ``flow``
+        a sheet without blocks that still takes as many pages as it needs, one page wide
+        (the Inputs sheet), rather than being fitted whole on one page.
+
+    Made by :meth:`Book.layout`, which keeps the layout of each sheet for
+    :func:`.printing.print_setup`.
+    """
+
+    def __init__(self, ws, next_row=1):
+        self.ws = ws
+        self.next = next_row
+        self.blocks = []
+        self.flow = False
+
+    @property
+    def title(self):
+        """The sheet's title."""
+        return self.ws.title
+
+    def cell(self, row, column, value=None):
+        """The worksheet's cell at ``row``, ``column`` (``ws.cell``)."""
+        return self.ws.cell(row, column, value)
+
+    @property
+    def takes_pages(self):
+        """Whether the sheet prints on as many pages as it takes (it has blocks, or flows),
+        not fitted whole on one."""
+        return bool(self.blocks) or self.flow
+
+
 class Book:
-    """The workbook, its defined names and the shared Tables sheet."""
+    """The workbook, its defined names, the layouts of its sheets and the shared Tables
+    sheet."""
 
     def __init__(self):
         self.wb = Workbook()
@@ -129,7 +171,15 @@ class Book:
         #: (sheet title, cell) -> the library's value of the formula in that cell, stored with
         #: the formula at save (:func:`.store.store_values`) for readers that do not recalculate
         self.cache = {}
+        #: worksheet -> its :class:`Layout` (:meth:`layout`)
+        self.layouts = {}
         self._write_tables()
+
+    def layout(self, ws):
+        """The :class:`Layout` of the worksheet ``ws``, made (from row 1) at the first call."""
+        if ws not in self.layouts:
+            self.layouts[ws] = Layout(ws)
+        return self.layouts[ws]
 
     def put(self, cell, value):
         """Record the library's ``value`` of the formula in ``cell`` (a number or a text)."""

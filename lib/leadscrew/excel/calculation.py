@@ -61,8 +61,8 @@ class AxisSheets:
         self.names = {}          # key -> defined name of the SI cell
         self.ball = self.screw.kind == "ball"
         self._extra = None       # the library's intermediate values (value_of)
-        self.calc_ws = None      # the Calculation sheet (calculation_sheet)
-        self.checks_ws = None    # the Checks sheet (.checks.checks_sheet)
+        self.calc_layout = None      # the Calculation sheet's Layout (calculation_sheet)
+        self.checks_layout = None    # the Checks sheet's Layout (.checks.checks_sheet)
 
     def n(self, key):
         """The defined name of ``key`` on this axis (prefixed with the axis in a machine)."""
@@ -199,42 +199,46 @@ class AxisSheets:
 
     # -- the Calculation sheet
     def calculation_sheet(self):
-        """The axis's Calculation sheet, made at the first call: its title, the column
-        headings in row 4 and the rows that :meth:`qsheet` and :meth:`q` write from row 5."""
-        ws = self.calc_ws
-        if ws is None:
-            ws = self.calc_ws = self.sheet("Calculation")
+        """The :class:`.book.Layout` of the axis's Calculation sheet, made at the first call:
+        its title, the column headings in row 4 and the rows that :meth:`qsheet` and
+        :meth:`q` write from row 5."""
+        if self.calc_layout is None:
+            ws = self.sheet("Calculation")
             write_title(ws, f"Calculation: {self.heading}", "Every quantity of the sizing, "
                         "section by section: the SI value (the named cell the formulas use) "
                         "and the value in display units")
             write_header(ws, 4, [t for t, _ in CALC_COLUMNS], [w for _, w in CALC_COLUMNS])
             ws.freeze_panes = "A5"
-            ws._next = 5
-            ws._blocks = []
-        return ws
+            self.calc_layout = self.book.layout(ws)
+            self.calc_layout.next = 5
+        return self.calc_layout
 
     def qsheet(self, title, sub):
         """Start the section ``title`` of the Calculation sheet (its heading, the line ``sub``
-        under it, a blank row above all but the first) and return the sheet, for :meth:`q`
-        to write the section's rows. A printed page may break before a section, never inside
-        one (``ws._blocks``, :func:`.printing.print_setup`)."""
-        ws = self.calculation_sheet()
-        if ws._blocks:
-            ws._next += 1
-        r = ws._next
-        ws._blocks.append(r)
+        under it, a blank row above all but the first) and return the sheet's
+        :class:`.book.Layout`, for :meth:`q` to write the section's rows. A printed page may
+        break before a section, never inside one (``Layout.blocks``,
+        :func:`.printing.print_setup`)."""
+        lay = self.calculation_sheet()
+        ws = lay.ws
+        if lay.blocks:
+            lay.next += 1
+        r = lay.next
+        lay.blocks.append(r)
         put_text(ws.cell(r, 1), title).font = SECTION_FONT
         ws.row_dimensions[r].height = 18
-        ws._next = r + 1
+        lay.next = r + 1
         if sub:
-            note_row(ws, ws._next, sub, len(CALC_COLUMNS) - 1)
-            ws._next += 1
-        return ws
+            note_row(ws, lay.next, sub, len(CALC_COLUMNS) - 1)
+            lay.next += 1
+        return lay
 
-    def q(self, ws, key, formula_text, kind, text, name=None):
-        """Write one computed quantity: SI formula (named), display value and unit."""
-        r = ws._next
-        ws._next += 1
+    def q(self, lay, key, formula_text, kind, text, name=None):
+        """Write one computed quantity in the next row of the sheet of the
+        :class:`.book.Layout` ``lay``: SI formula (named), display value and unit."""
+        ws = lay.ws
+        r = lay.next
+        lay.next += 1
         name = name or self.n(key)
         put_text(ws.cell(r, 1), text).alignment = Alignment(wrap_text=True, vertical="top")
         put_text(ws.cell(r, 2), key)
@@ -270,16 +274,17 @@ class AxisSheets:
                 ws.cell(r, j).alignment = Alignment(vertical="top")
         return name
 
-    def sub(self, ws, text):
-        """A bold sub-heading row in a section of the Calculation sheet."""
-        r = ws._next
-        put_text(ws.cell(r, 1), text).font = Font(bold=True)
-        ws._next += 1
+    def sub(self, lay, text):
+        """A bold sub-heading row in a section of the Calculation sheet (its
+        :class:`.book.Layout` ``lay``)."""
+        put_text(lay.cell(lay.next, 1), text).font = Font(bold=True)
+        lay.next += 1
 
-    def finish(self, ws):
-        """The print area of the Calculation sheet: its rows so far, the formula-text column
-        left out (the live formulas are in the file; the page shows the values)."""
-        ws.print_area = f"A1:F{ws._next - 1}"
+    def finish(self, lay):
+        """The print area of the Calculation sheet (its :class:`.book.Layout` ``lay``): its
+        rows so far, the formula-text column left out (the live formulas are in the file; the
+        page shows the values)."""
+        lay.ws.print_area = f"A1:F{lay.next - 1}"
 
     # -- the calculation
     def write_calculation(self):
@@ -288,64 +293,67 @@ class AxisSheets:
         :class:`leadscrew.cells.Cells`: Thrust, Speed, Life or Nut, Accuracy, Drive); and the
         phase table of the cycle, under the checks on the Checks sheet
         (:func:`.checks.checks_sheet`), where the declaration adds the cycle time."""
-        ws = self.qsheet("Move", "The kinematics of one move; the axial force, speed and "
-                         "torque of each phase are in the phase table on the sheet "
-                         f"{self.sheet_name('Checks')}")
-        self._write_move(ws)
+        lay = self.qsheet("Move", "The kinematics of one move; the axial force, speed and "
+                          "torque of each phase are in the phase table on the sheet "
+                          f"{self.sheet_name('Checks')}")
+        self._write_move(lay)
         checks = checks_sheet(self)
-        self._write_phase_table(checks, checks._next)
+        self._write_phase_table(checks)
         # the sizing itself: the one declaration (leadscrew.model), evaluated as cells
         self.cells = Cells(self)
         declare(self.cells)
-        self.finish(ws)
+        self.finish(lay)
 
-    def _write_move(self, ws):
+    def _write_move(self, lay):
         """The kinematics rows of one move: acceleration, top speed, ramp, run and move
         times, dwell and the axis's inclination."""
         i = self.i
         E = lambda key: Expr(self.names[key])    # noqa: E731
         I = lambda key: Expr(i(key))             # noqa: E731
-        self.q(ws, "move_acceleration", where(
+        self.q(lay, "move_acceleration", where(
             given(I("profile.ramp_time")),
             ramp_acceleration.expr(speed=I("profile.speed"), ramp_time=I("profile.ramp_time")),
             I("profile.acceleration")), "acceleration",
             "acceleration used (given, or feed speed / ramp time)")
-        self.q(ws, "move_peak_speed", peak_speed.excel(
+        self.q(lay, "move_peak_speed", peak_speed.excel(
             speed=i("profile.speed"), acceleration=E("move_acceleration"),
             stroke=i("profile.stroke")), "linear_speed", "top speed of a move")
-        self.q(ws, "move_ramp_time", ramp_time.excel(
+        self.q(lay, "move_ramp_time", ramp_time.excel(
             peak_speed=E("move_peak_speed"), acceleration=E("move_acceleration")), "time",
             "acceleration (= deceleration) time")
-        self.q(ws, "move_run_time", run_time.excel(
+        self.q(lay, "move_run_time", run_time.excel(
             stroke=I("profile.stroke"), peak_speed=E("move_peak_speed"),
             ramp_time=E("move_ramp_time")), "time", "constant-speed time")
-        self.q(ws, "move_time", move_time.excel(ramp_time=E("move_ramp_time"),
+        self.q(lay, "move_time", move_time.excel(ramp_time=E("move_ramp_time"),
                                                 run_time=E("move_run_time")), "time",
                "time of one move")
-        self.q(ws, "move_dwell", where(
+        self.q(lay, "move_dwell", where(
             given(I("profile.cycles_per_hour")),
             cycles_dwell.expr(cycles_per_hour=I("profile.cycles_per_hour"),
                               move_time=E("move_time")),
             I("profile.dwell")), "time",
             "dwell used at each end (given, or what the cycles per hour leave)")
         orientation = I("axis.orientation")
-        self.q(ws, "axis_angle", where(
+        self.q(lay, "axis_angle", where(
             orientation == "inclined", I("axis.incline"),
             lookup(Expr("orientation_deg"), orientation, Expr("orientations")) * deg),
             "angle", "inclination of the outbound direction")
 
-    def _write_phase_table(self, ws, top):
-        """The phase table of the round trip on ``ws`` from row ``top``: a heading, the column
-        headings and a row per phase (time, distance, speeds, acceleration, process and axial
-        force; the declaration fills the drive's columns, :data:`leadscrew.cells.PHASE_COLUMNS`)
-        with the defined names ``phase_<column>`` of its columns."""
+    def _write_phase_table(self, lay):
+        """The phase table of the round trip on the sheet of the :class:`.book.Layout` ``lay``
+        from its next row: a heading, the column headings and a row per phase (time,
+        distance, speeds, acceleration, process and axial force; the declaration fills the
+        drive's columns, :data:`leadscrew.cells.PHASE_COLUMNS`) with the defined names
+        ``phase_<column>`` of its columns; the sheet's next row is then the second under the
+        table."""
         n, i = self.n, self.i
+        ws, top = lay.ws, lay.next
         E = lambda key: Expr(self.names[key])    # noqa: E731
         I = lambda key: Expr(i(key))             # noqa: E731
         put_text(ws.cell(top, 1), "Phases: the round trip").font = SECTION_FONT
         ws.row_dimensions[top].height = 18
         note_row(ws, top + 1, "The axial force, speed and torque of each phase (SI units), "
-                 f"from the move's kinematics on the sheet {self.calc_ws.title}", 11)
+                 f"from the move's kinematics on the sheet {self.calc_layout.title}", 11)
         r0 = top + 2
         cols = ["phase", "direction", "time [s]", "distance [m]", "speed start [m/s]",
                 "speed end [m/s]", "acceleration [m/s²]", "process force [N]",
@@ -385,8 +393,8 @@ class AxisSheets:
             for j in range(3, 17):
                 ws.cell(r, j).number_format = "0.0000"
         self.phase_cols, self.phase_rows = L, rows
-        self.phases_ws = ws
-        ws._next = r0 + 10
+        self.phases_ws = lay
+        lay.next = r0 + 10
 
     def store_phase_values(self):
         """The library's values of the phase table's formulas (the motion's phase table and
@@ -398,7 +406,7 @@ class AxisSheets:
             return                          # values test names the cells left without one
         table, drive = self.report.phase_table, self.report.drive
         lead = self.screw.lead
-        ws = self.phases_ws
+        ws = self.phases_ws.ws
         for k, (r, ph) in enumerate(zip(rows, table.phases)):
             sign = 1 if k < 4 else -1
             values = dict(time=ph.time, distance=ph.distance, v0=ph.speed_start,

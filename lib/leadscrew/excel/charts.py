@@ -27,8 +27,8 @@ def write_charts(ax):
     Checks sheet, under the phase table: the permissible load and speed against length with
     the operating point, side by side; the data they plot under them, outside the print
     area (which ends with the charts)."""
-    ws = ax.checks_ws
-    top = ws._next + 1
+    lay = ax.checks_layout
+    ws, top = lay.ws, lay.next + 1
     put_text(ws.cell(top, 1), "Charts").font = SECTION_FONT
     ws.row_dimensions[top].height = 18
     note_row(ws, top + 1, "Permissible load and speed against length, with the operating "
@@ -50,7 +50,7 @@ def write_charts(ax):
         ch = _chart(ws, title, ylab, xlab, (xc, yc), (ox, oy), data, last)
         ch.anchor = _anchor(first, *_CHART_COLUMNS[k], gap=_GAP if k else 0)
         ws.add_chart(ch)
-    ws._next = last + 1
+    lay.next = last + 1
 
 
 def _anchor(row, start, end, gap=0):

@@ -27,8 +27,9 @@ FIRST_ROW = 5                   # the first check's row (the Purchasing sheet re
 def checks_sheet(ax):
     """The Checks sheet of the axis ``ax`` (:class:`leadscrew.excel.calculation.AxisSheets`):
     its title and headings, the rows from :data:`FIRST_ROW` kept for the checks and their
-    summary (:func:`write_checks`); ``ws._next`` is the first row free under them."""
-    ws = ax.checks_ws = ax.sheet("Checks")
+    summary (:func:`write_checks`). Returns the sheet's :class:`.book.Layout`
+    (``ax.checks_layout``), whose next row is the first free under them."""
+    ws = ax.sheet("Checks")
     ax.checks_sheet = ws.title
     write_title(ws, f"Checks: {ax.heading}", "Value against limit; margin is the unused "
                 "fraction of the limit. The governing check has the least margin.")
@@ -40,8 +41,9 @@ def checks_sheet(ax):
     _merge_basis(ws, FIRST_ROW - 1)
     ws.freeze_panes = f"A{FIRST_ROW}"
     # the checks, a blank row, the governing check and the all-pass rows, a blank row
-    ws._next = FIRST_ROW + len(ax.report.checks) + 4
-    return ws
+    lay = ax.checks_layout = ax.book.layout(ws)
+    lay.next = FIRST_ROW + len(ax.report.checks) + 4
+    return lay
 
 
 def _merge_basis(ws, row):
@@ -54,7 +56,8 @@ def write_checks(ax):
     Calculation sheet kept (``ax.cells.checks``); names ``margin_<key>``, ``governing`` and
     ``passed``. The sheet's print area: the checks and the phase table under them (the
     charts, written next, extend it: :func:`.charts.write_charts`)."""
-    ws = ax.checks_ws
+    lay = ax.checks_layout
+    ws = lay.ws
     r = FIRST_ROW
     first = r
     margins = Expr(f"$F${first}:$F${first + len(ax.report.checks) - 1}")
@@ -126,4 +129,4 @@ def write_checks(ax):
     ws.conditional_formatting.add(f"A{first}:H{last}", FormulaRule(
         formula=[(Expr(f"$H{first}") == "governing").text], fill=GOV_DXF,
         font=Font(bold=True)))
-    ws.print_area = f"A1:{get_column_letter(BASIS_COLUMNS[1])}{ws._next - 1}"
+    ws.print_area = f"A1:{get_column_letter(BASIS_COLUMNS[1])}{lay.next - 1}"

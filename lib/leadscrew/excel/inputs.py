@@ -188,7 +188,7 @@ def write_inputs(ax):
     ws.freeze_panes = "A6"
     ws.print_title_rows = "5:5"
     ws.print_area = f"A1:F{row - 1}"     # the key column is for read-back, not print
-    ws._flow = True       # pages as many as it takes, one wide (no headings to strand)
+    ax.book.layout(ws).flow = True    # pages as many as it takes, one wide (no headings)
 
 def validate_number(ax, ws, cell, field, kind, optional):
     """Data validation of a numeric input from its schema limits, in display units: a

@@ -69,14 +69,13 @@ def _page_breaks(ws, blocks, capacity, rows):
     return breaks
 
 
-def _layout(ws, width, rows, height, across, down):
+def _layout(ws, blocks, width, rows, height, across, down):
     """(pages, page-break rows, scale) of a sheet of sections printed one page wide on a page
     of ``across`` x ``down`` points: the scale its width allows (at most 100 %), breaks
-    between its sections (``ws._blocks``) or, a sheet without sections, wherever a page is
-    full."""
+    between its sections (``blocks``, their first rows) or, a sheet without sections,
+    wherever a page is full."""
     percent = max(10, min(100, 100 * across / width))
     capacity = 0.97 * down * 100 / percent
-    blocks = getattr(ws, "_blocks", None) or []
     if blocks:
         breaks = _balanced_breaks(ws, blocks, capacity, rows)
         return len(breaks) + 1, breaks, percent
@@ -98,12 +97,13 @@ def _balanced_breaks(ws, blocks, capacity, rows):
     return _page_breaks(ws, blocks, high, rows)
 
 
-def _tall_orientation(ws, width, rows, height, page_w, page_h):
-    """(upright, page-break rows) of a sheet that may take pages, printed to row ``rows``
-    (``height`` points): the orientation that prints it in fewer pages at a readable scale
-    (:data:`_READABLE` or more), else in fewer pages; at the larger scale in as many."""
-    up = _layout(ws, width, rows, height, page_w, page_h)
-    side = _layout(ws, width, rows, height, page_h + 36, page_w - 36)
+def _tall_orientation(ws, blocks, width, rows, height, page_w, page_h):
+    """(upright, page-break rows) of a sheet that may take pages (its sections from the rows
+    ``blocks``), printed to row ``rows`` (``height`` points): the orientation that prints it
+    in fewer pages at a readable scale (:data:`_READABLE` or more), else in fewer pages; at
+    the larger scale in as many."""
+    up = _layout(ws, blocks, width, rows, height, page_w, page_h)
+    side = _layout(ws, blocks, width, rows, height, page_h + 36, page_w - 36)
     rank = lambda pages, _, percent: (percent < _READABLE, pages, -percent)  # noqa: E731
     upright = rank(*up) <= rank(*side)
     return upright, (up if upright else side)[1]
@@ -112,8 +112,8 @@ def _tall_orientation(ws, width, rows, height, page_w, page_h):
 def print_setup(book, meta):
     """One print style for every printed sheet: A4 for a metric case, Letter for an inch
     one; one page wide; a sheet fitted whole on its page in the orientation that prints it
-    larger, or a sheet that takes pages (``ws._blocks``, its sections: Calculation, Purchasing;
-    ``ws._flow``: Inputs) at the scale its width allows, in the orientation that needs fewer
+    larger, or a sheet that takes pages (its :class:`.book.Layout`'s ``blocks``, its sections:
+    Calculation, Purchasing; or ``flow``: Inputs) at the scale its width allows, in the orientation that needs fewer
     pages, with a page break before a section that would not fit; the case and revision in
     the header, the sheet and page number in the footer. Hidden sheets (Tables, the RFQ
     catalogue) are not printed."""
@@ -135,8 +135,10 @@ def print_setup(book, meta):
         _fit_rows(ws)
         rows = int("".join(ch for ch in cols[-1] if ch.isdigit()) or ws.max_row)
         height = sum(_row_height(ws, r) for r in range(1, rows + 1))
-        if getattr(ws, "_blocks", None) or getattr(ws, "_flow", False):
-            upright, breaks = _tall_orientation(ws, width, rows, height, page_w, page_h)
+        lay = book.layouts.get(ws)
+        if lay is not None and lay.takes_pages:
+            upright, breaks = _tall_orientation(ws, lay.blocks, width, rows, height, page_w,
+                                                page_h)
         else:
             # a sheet fitted whole on its page: the orientation that prints it larger
             scale_up = min(1, page_w / width, page_h / height)

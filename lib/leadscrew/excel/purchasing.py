@@ -491,6 +491,7 @@ def write_purchasing(book, axes, meta):
                  [34, 9] + [34 if nax > 1 else 46] * nax)
     ws.row_dimensions[5].height = 18
     values = [_purchase_values(ax, meta, row) for ax, row in zip(axes, rows)]
+    lay = book.layout(ws)
     r = 6
     section = None
     status_rows, field_rows = [], []
@@ -499,7 +500,7 @@ def write_purchasing(book, axes, meta):
             continue                            # applies to no axis of this workbook
         if sec != section:
             section = sec
-            ws._blocks = getattr(ws, "_blocks", []) + [r]     # a page may break here
+            lay.blocks.append(r)                 # a page may break here
             c = put_text(ws.cell(r, 1), sec)
             c.font = Font(bold=True, color="1F4E79")
             for j in range(1, 3 + nax):
