@@ -1,7 +1,11 @@
 """The workbook's evaluation of the sizing (leadscrew.cells): every cell a live formula of named
-cells that stores the value the report has, and the lead-accuracy lookups as formulas."""
+cells that stores the value the report has, the lead-accuracy lookups as formulas, and the one
+interface between the cells and the workbook's sheets (:class:`leadscrew.cells.Sheets`, the
+public values the sheets read back)."""
 
+import ast
 import csv
+import inspect
 
 import numpy as np
 import pytest
@@ -11,6 +15,7 @@ from leadscrew.accuracy import STANDARD_ALIASES
 from leadscrew.cases import example_cases, load_case
 from leadscrew.cells import PHASE_COLUMNS, accuracy_columns, accuracy_rows, standard_used
 from leadscrew.data import data_dir
+from leadscrew import excel
 from leadscrew.excel import calculation
 from leadscrew.excel.write import build_workbook
 from leadscrew.formula import Expr
@@ -89,3 +94,55 @@ def test_the_accuracy_columns_are_the_tables_named_ranges():
     assert len(col["ep"].value) == len(col["grade"].value) > 20
     assert set(PHASE_COLUMNS) == {"w", "wm", "T", "P", "Fb", "E"}
     assert len(set(PHASE_COLUMNS.values())) == len(PHASE_COLUMNS)
+
+
+def _members(protocol):
+    """The members a protocol declares: its annotated attributes and its methods."""
+    return set(protocol.__annotations__) | {
+        name for name, v in vars(protocol).items() if callable(v) and not name.startswith("_")}
+
+
+def test_cells_reads_and_calls_nothing_of_its_sheets_but_the_sheets_protocol(vertical):
+    """Every ``axis.X`` in leadscrew.cells is a member of :class:`leadscrew.cells.Sheets`, the
+    eight callbacks and the design with its report; the sheet set it is given has them all."""
+    tree = ast.parse(inspect.getsource(cells.Cells))
+    used = {node.attr for node in ast.walk(tree) if isinstance(node, ast.Attribute)
+            and (isinstance(node.value, ast.Name) and node.value.id == "axis"
+                 or isinstance(node.value, ast.Attribute) and node.value.attr == "axis"
+                 and isinstance(node.value.value, ast.Name) and node.value.value.id == "self")}
+    members = _members(cells.Sheets)
+    assert used == members
+    design = {"axis", "profile", "screw", "inst", "motor", "req", "report"}
+    assert members - design == {"names", "i", "qsheet", "sub", "q", "phases_ws",
+                                "phase_cols", "phase_rows"}
+    evaluation, _ = vertical
+    assert isinstance(evaluation.axis, cells.Sheets)
+    assert isinstance(evaluation.axis, calculation.AxisSheets)
+
+
+def test_the_excel_package_reads_no_private_attribute_of_the_cells():
+    """The sheets read back of Cells only its public values, checks and phase_values: no
+    ``cells._x`` and no getattr by a private name anywhere in leadscrew.excel."""
+    for name in ("calculation", "checks", "charts", "purchasing", "write"):
+        tree = ast.parse(inspect.getsource(getattr(excel, name)))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Attribute) and node.attr.startswith("_"):
+                inner = node.value
+                assert not (isinstance(inner, ast.Attribute) and inner.attr == "cells"), \
+                    (name, node.attr, node.lineno)
+            if isinstance(node, ast.Call) and getattr(node.func, "id", None) == "getattr":
+                assert not any(isinstance(a, ast.Constant) and str(a.value).startswith("_")
+                               for a in node.args), (name, node.lineno)
+
+
+def test_the_phase_values_are_those_stored_with_the_phase_columns(vertical):
+    evaluation, book = vertical
+    values = evaluation.phase_values
+    assert set(values) <= set(PHASE_COLUMNS) and {"w", "Fb"} <= set(values)
+    values["w"] = None                                # a copy: the cells keep theirs
+    assert evaluation.phase_values["w"] is not None
+    ax = evaluation.axis
+    for key, column in evaluation.phase_values.items():
+        letter = ax.phase_cols[key][0]
+        stored = [book.cache[(ax.phases_ws.title, f"{letter}{r}")] for r in ax.phase_rows]
+        assert stored == pytest.approx(list(column), rel=1e-12), key

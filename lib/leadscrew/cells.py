@@ -14,6 +14,7 @@ rows of its design; a formula inside a row stays live for any edit of the inputs
 """
 
 from contextlib import contextmanager
+from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -30,7 +31,7 @@ from .inputs import thread_mean_diameter
 from .errors import InputError
 from .life import reliability_factor
 
-__all__ = ["Cells", "PHASE_COLUMNS", "accuracy_columns", "standard_used", "accuracy_rows"]
+__all__ = ["Cells", "Sheets", "PHASE_COLUMNS", "accuracy_columns", "standard_used", "accuracy_rows"]
 
 #: the phase table's computed columns (column number on the Phases sheet) by key
 PHASE_COLUMNS = {"w": 11, "wm": 12, "T": 13, "P": 14, "Fb": 15, "E": 16}
@@ -77,13 +78,71 @@ def accuracy_rows(grade, used):
                            standard_given=used != "", standard_match=col["standard"] == used)
 
 
+@runtime_checkable
+class Sheets(Protocol):
+    """The workbook's sheet set of one axis as :class:`Cells` sees it: all that Cells reads
+    of it and calls back (:class:`leadscrew.excel.calculation.AxisSheets` implements it).
+
+    The design and its report, read only:
+
+    ``axis``, ``profile``, ``screw``, ``inst``, ``motor``, ``req``
+        the design's objects (those of :class:`leadscrew.sizing.Design`, in its order);
+    ``report``
+        the sizing report of the same design, which each cell's value is checked against.
+
+    The eight members through which Cells writes the workbook:
+
+    ``names``
+        key -> the defined name of the cell written for it so far (Cells reads it);
+    ``i(name)``
+        the defined name of the input ``name`` (``"screw.lead"``);
+    ``qsheet(title, subtitle)``
+        start the section ``title`` (with the line ``subtitle``) of the calculation sheet and
+        return the handle of the sheet to write its rows on
+        (a :class:`leadscrew.excel.book.Layout`);
+    ``sub(sheet, text)``
+        a sub-heading row on the sheet of the handle ``sheet``;
+    ``q(sheet, key, formula, kind, text)``
+        a quantity row on ``sheet``: ``formula`` (an :class:`~leadscrew.formula.Expr` with
+        its value, or formula text) in the cell named for ``key``, its value in display
+        units of ``kind``; returns the defined name;
+    ``phases_ws``
+        the handle of the sheet of the phase table: ``q`` writes under the table, and its
+        ``cell(row, column, value)`` is the worksheet's cell (the computed phase columns);
+    ``phase_cols``
+        the phase table's columns by key: (column letter, the Expr of its range);
+    ``phase_rows``
+        the phase table's rows, one per phase in the order of the report's phase table.
+    """
+
+    axis: Any
+    profile: Any
+    screw: Any
+    inst: Any
+    motor: Any
+    req: Any
+    report: Any
+    names: dict
+    phases_ws: Any
+    phase_cols: dict
+    phase_rows: Any
+
+    def i(self, name): ...
+
+    def qsheet(self, title, subtitle): ...
+
+    def sub(self, sheet, text): ...
+
+    def q(self, sheet, key, formula, kind, text): ...
+
+
 class Cells:
     """One axis of the workbook as an evaluation of :func:`leadscrew.model.declare`.
 
-    ``axis`` is the workbook's sheet set of one axis
-    (:class:`leadscrew.excel.calculation.AxisSheets`): its ``q()`` writes a named quantity
-    row, ``i()`` names an input, ``report`` is the sizing report of the same design,
-    ``phases_ws`` the Phases sheet with its columns (``phase_cols``) and rows (``phase_rows``).
+    ``axis`` is the workbook's sheet set of one axis, a :class:`Sheets`
+    (:class:`leadscrew.excel.calculation.AxisSheets`): Cells reads and calls nothing of it
+    but the members that protocol declares. What the sheets read back of Cells:
+    :attr:`values`, :attr:`checks` and :attr:`phase_values`.
     """
 
     def __init__(self, axis):
@@ -408,6 +467,12 @@ class Cells:
         return out
 
     _values = None
+
+    @property
+    def phase_values(self):
+        """The phase table's computed columns written so far (:data:`PHASE_COLUMNS`): key ->
+        the value of each phase's formula, in the order of ``axis.phase_rows`` (a copy)."""
+        return dict(self._values or {})
 
     def phase_column(self, key, fn):
         if self._values is None:

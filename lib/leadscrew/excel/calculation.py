@@ -48,6 +48,13 @@ class AxisSheets:
     and the charts are written by :func:`.inputs.write_inputs`, :func:`.checks.write_checks`
     and :func:`.charts.write_charts` from this object, the Calculation sheet and the phase
     table by :meth:`write_calculation`.
+
+    It is the :class:`leadscrew.cells.Sheets` that the declaration's cells
+    (:class:`leadscrew.cells.Cells`, :attr:`cells`) write through: the design and its report,
+    ``names``, :meth:`i`, :meth:`qsheet`, :meth:`sub`, :meth:`q` and the phase table
+    (``phases_ws``, the :class:`.book.Layout` of its sheet, ``phase_cols``, ``phase_rows``).
+    The sheets read back of the cells only their public ``values``, ``checks`` and
+    ``phase_values``.
     """
 
     def __init__(self, book, title, prefix, objs, meta):
@@ -63,6 +70,9 @@ class AxisSheets:
         self._extra = None       # the library's intermediate values (value_of)
         self.calc_layout = None      # the Calculation sheet's Layout (calculation_sheet)
         self.checks_layout = None    # the Checks sheet's Layout (.checks.checks_sheet)
+        # the phase table (_write_phase_table): its sheet's Layout, columns and rows
+        self.phases_ws = self.phase_cols = self.phase_rows = None
+        self.cells = None            # the Cells that wrote the declaration (write_calculation)
 
     def n(self, key):
         """The defined name of ``key`` on this axis (prefixed with the axis in a machine)."""
@@ -401,12 +411,14 @@ class AxisSheets:
         the drive's torque and motor speed per phase), and their number formats."""
         from ..drive import phase_power
         from ..model import phase_screw_speed
-        L, rows = getattr(self, "phase_cols", None), getattr(self, "phase_rows", None)
+        L, rows = self.phase_cols, self.phase_rows
         if L is None or rows is None:       # a calculation laid out otherwise: the stored-
             return                          # values test names the cells left without one
         table, drive = self.report.phase_table, self.report.drive
         lead = self.screw.lead
         ws = self.phases_ws.ws
+        # the columns whose values the declaration's cells kept (key -> one value per phase)
+        kept = self.cells.phase_values if self.cells is not None else {}
         for k, (r, ph) in enumerate(zip(rows, table.phases)):
             sign = 1 if k < 4 else -1
             values = dict(time=ph.time, distance=ph.distance, v0=ph.speed_start,
@@ -417,8 +429,6 @@ class AxisSheets:
             if drive is not None and self.motor is not None:
                 values.update(wm=drive.motor_speed[k], T=drive.torque[k],
                               P=phase_power(drive.torque[k], drive.motor_speed[k]))
-            # a column whose values its writer kept (key -> one value per phase)
-            kept = getattr(getattr(self, "cells", None), "_values", None) or {}
             for key, (col, _) in L.items():
                 cell = ws[f"{col}{r}"]
                 if cell.data_type == "f":                 # a formula
