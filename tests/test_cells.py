@@ -146,3 +146,18 @@ def test_the_phase_values_are_those_stored_with_the_phase_columns(vertical):
         letter = ax.phase_cols[key][0]
         stored = [book.cache[(ax.phases_ws.title, f"{letter}{r}")] for r in ax.phase_rows]
         assert stored == pytest.approx(list(column), rel=1e-12), key
+
+
+def test_the_sheets_take_the_values_the_cells_were_written_with(vertical):
+    """The charts' end-fixity factors and constants are those of their cells, worked out once
+    (by the declaration's cells); the move's rows have the profile's values."""
+    from leadscrew.excel.book import UNKNOWN
+    evaluation, _ = vertical
+    ax = evaluation.axis
+    for key in ("fixity_buckling", "fixity_critical_speed", "buckling_constant",
+                "speed_constant"):
+        assert key not in ax.report.quantities
+        assert ax.value_of(key) is evaluation.values[key]
+    assert ax.value_of("move_time") == ax.profile.move_time
+    assert ax.value_of("axis_angle") == ax.axis.angle
+    assert ax.value_of("no_such_quantity") is UNKNOWN

@@ -9,14 +9,10 @@ stored beside it; the Inputs (:mod:`.inputs`), Checks (:mod:`.checks`, with the 
 :mod:`.charts`) and Purchasing (:mod:`.purchasing`) sheets are written from the same object.
 """
 
-import numpy as np
-
 from openpyxl.styles import Alignment, Font
 from openpyxl.utils import get_column_letter
 
-from ..accuracy import STANDARD_ALIASES, accuracy_table, class_hits
 from ..cells import Cells
-from ..errors import InputError
 from ..formula import Expr, given, is_number, join, lookup, where
 from ..model import declare
 from ..motion import (cycles_dwell, move_time, peak_speed, phase_force, phase_max_speed,
@@ -67,7 +63,7 @@ class AxisSheets:
         self.report = size_axis(*objs, name=title)
         self.names = {}          # key -> defined name of the SI cell
         self.ball = self.screw.kind == "ball"
-        self._extra = None       # the library's intermediate values (value_of)
+        self._move = None        # the library's values of the move's rows (value_of)
         self.calc_layout = None      # the Calculation sheet's Layout (calculation_sheet)
         self.checks_layout = None    # the Checks sheet's Layout (.checks.checks_sheet)
         # the phase table (_write_phase_table): its sheet's Layout, columns and rows
@@ -124,83 +120,27 @@ class AxisSheets:
         return value
 
     def value_of(self, key):
-        """The library's SI value of the quantity ``key``: the sizing report's, else one of
-        the intermediate values the workbook shows (:meth:`_library_values`)."""
+        """The library's SI value of the quantity ``key``: the sizing report's; else the value
+        the declaration's cell was written with (:attr:`leadscrew.cells.Cells.values`: the
+        end-fixity factors and the buckling and speed constants that the charts plot, each
+        worked out once, for its cell); else one of the move's kinematics
+        (:meth:`_move_values`)."""
         if key in self.report.quantities:
             return self.report.quantities[key].value
-        if self._extra is None:
-            self._extra = self._library_values()
-        return self._extra.get(key, UNKNOWN)
+        if self.cells is not None and key in self.cells.values:
+            return self.cells.values[key]
+        if self._move is None:
+            self._move = self._move_values()
+        return self._move.get(key, UNKNOWN)
 
-    def _library_values(self):
-        """The intermediate quantities of the calculation sheets that the sizing report does
-        not list, each from the library function the sizing itself calls."""
-        # imported here, not at the top: only this method needs them
-        from ..accuracy import class_mask, lead_deviation
-        from ..backlash import effective_backlash, flank_sign
-        from ..data import material
-        from ..drive import total_inertia
-        from ..life import reliability_factor
-        from ..model import axis_weight
-        from ..inputs import thread_mean_diameter
-        from ..speed import ARTICLE_SPEED_CONSTANT, beam_constant
-        from ..supports import end_fixity_factor
-        from ..thrust import ARTICLE_BUCKLING_CONSTANT, euler_constant
-        p, s, inst, ax, req = self.profile, self.screw, self.inst, self.axis, self.req
-        mat = material(s.material)
-        conv = inst.convention_used
-        article = inst.form == "article"
-        out = dict(move_acceleration=p.accel, move_peak_speed=p.peak_speed,
-                   move_ramp_time=p.ramp, move_run_time=p.run_time, move_time=p.move_time,
-                   move_dwell=p.dwell_time, axis_angle=ax.angle, convention_used=conv,
-                   # the row's thread rule (a ball screw's own mean is its ball-centre
-                   # diameter, which its efficiency uses)
-                   mean_diameter=s.pitch_diameter if s.pitch_diameter is not None else
-                   thread_mean_diameter(s.nominal_diameter, s.root_diameter),
-                   back_efficiency=s.backward_efficiency,
-                   axis_weight=axis_weight(ax.mass, ax.angle))
-        for prop in ("modulus", "shear_modulus", "density", "expansion"):
-            out[f"material_{prop}"] = float(mat[prop])
-        out["fixity_buckling"] = end_fixity_factor(inst.buckling_supports, "buckling", conv)
-        out["fixity_critical_speed"] = end_fixity_factor(inst.speed_supports,
-                                                         "critical_speed", conv)
-        try:
-            out["fixity_buckling_speed_span"] = end_fixity_factor(inst.speed_supports,
-                                                                  "buckling", conv)
-        except InputError:
-            out["fixity_buckling_speed_span"] = "n/a"        # as the Tables cell reads
-        out["buckling_constant"] = (ARTICLE_BUCKLING_CONSTANT if article
-                                    else euler_constant(out["material_modulus"]))
-        out["speed_constant"] = (ARTICLE_SPEED_CONSTANT if article else beam_constant(
-            out["material_modulus"], out["material_density"]))
-        table = self.report.phase_table
-        forces = np.array([ph.force for ph in table.phases])
-        moving = np.array([1.0 if ph.direction else 0.0 for ph in table.phases])
-        out["flank_sign"] = float(flank_sign(forces, moving))
-        out["backlash_effective"] = float(effective_backlash(out["flank_sign"], s.backlash))
-        for ck in self.report.checks:
-            if ck.key == "critical_speed":
-                out["critical_speed_limit"] = ck.limit
-        if self.ball:
-            out["reliability_factor"] = reliability_factor(req.reliability)
-        if self.motor is not None and "load_inertia" in self.report.quantities:
-            out["total_inertia"] = total_inertia(self.motor.rotor_inertia,
-                                                 self.report.quantities["load_inertia"].value)
-        std = " ".join(str(s.accuracy_standard or "").split())
-        out["accuracy_standard_used"] = STANDARD_ALIASES.get(std.lower(), std) if std else ""
-        if s.accuracy_grade:
-            tab = accuracy_table()
-            try:
-                hits = class_hits(p.stroke, class_mask(s.accuracy_grade, s.accuracy_standard),
-                                  transport=tab["transport"], travel_min=tab["travel_min"],
-                                  travel_max=tab["travel_max"])
-                out["accuracy_class_rows"] = float(hits)
-                if hits == 1:
-                    out["class_lead_deviation"] = lead_deviation(
-                        p.stroke, s.accuracy_grade, standard=s.accuracy_standard)
-            except InputError:
-                pass
-        return out
+    def _move_values(self):
+        """The library's values of the rows of :meth:`_write_move` (the move's kinematics and
+        the axis's inclination), whose formulas carry no value of their own: the profile's
+        and the axis's, which the sizing itself uses."""
+        p = self.profile
+        return dict(move_acceleration=p.accel, move_peak_speed=p.peak_speed,
+                    move_ramp_time=p.ramp, move_run_time=p.run_time, move_time=p.move_time,
+                    move_dwell=p.dwell_time, axis_angle=self.axis.angle)
 
     def i(self, key):
         """Defined name of an input (``screw.lead`` -> ``screw_lead``)."""
