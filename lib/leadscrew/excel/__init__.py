@@ -20,12 +20,15 @@ The modules, in the order a workbook is written:
 
 ========================  ==========================================================
 :mod:`.book`              the workbook object (:class:`Book`), styles, cell writers,
-                          defined names, the Tables sheet and its case block
+                          defined names, each sheet's layout (:class:`.book.Layout`:
+                          its next row and page blocks, beside the worksheet), the
+                          Tables sheet and its case block
 :mod:`.formats`           number formats of printed values and typed inputs
 :mod:`.inputs`            the input rows (:data:`INPUTS`) and the Inputs sheet
 :mod:`.calculation`       the sheet set of one axis (:class:`AxisSheets`): the
                           Calculation sheet, its sections written by
-                          :class:`leadscrew.cells.Cells`, and the phase table
+                          :class:`leadscrew.cells.Cells` through the interface
+                          :class:`leadscrew.cells.Sheets`, and the phase table
 :mod:`.checks`            the Checks sheet (the checks, then the phase table)
 :mod:`.charts`            the charts at the foot of the Checks sheet
 :mod:`.candidates`        the Candidates sheet
