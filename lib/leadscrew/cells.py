@@ -31,7 +31,8 @@ from .inputs import thread_mean_diameter
 from .errors import InputError
 from .life import reliability_factor
 
-__all__ = ["Cells", "Sheets", "PHASE_COLUMNS", "accuracy_columns", "standard_used", "accuracy_rows"]
+__all__ = ["Cells", "Sheets", "PHASE_COLUMNS", "accuracy_columns", "standard_used",
+           "accuracy_rows"]
 
 #: the phase table's computed columns (column number on the Phases sheet) by key
 PHASE_COLUMNS = {"w": 11, "wm": 12, "T": 13, "P": 14, "Fb": 15, "E": 16}

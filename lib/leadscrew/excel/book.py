@@ -4,9 +4,10 @@ names, the sheets' layouts and the Tables sheet.
 :class:`Book` holds the openpyxl workbook, the library's value of every formula written
 (:attr:`Book.cache`, stored in the saved file by :mod:`leadscrew.excel.store`), the
 :class:`Layout` of each sheet that keeps one (where its writers go on, where a printed page
-may break: never an attribute of openpyxl's worksheet) and the hidden Tables sheet the formulas look up: unit sizes and labels, the end-fixity factors, the
-materials, orientations, reliability factors, the choice lists of the drop-downs, the
-lead-accuracy classes and the case block that :func:`leadscrew.excel.read_case` reads back.
+may break: never an attribute of openpyxl's worksheet) and the hidden Tables sheet the
+formulas look up: unit sizes and labels, the end-fixity factors, the materials,
+orientations, reliability factors, the choice lists of the drop-downs, the lead-accuracy
+classes and the case block that :func:`leadscrew.excel.read_case` reads back.
 """
 
 import math

@@ -113,10 +113,10 @@ def print_setup(book, meta):
     """One print style for every printed sheet: A4 for a metric case, Letter for an inch
     one; one page wide; a sheet fitted whole on its page in the orientation that prints it
     larger, or a sheet that takes pages (its :class:`.book.Layout`'s ``blocks``, its sections:
-    Calculation, Purchasing; or ``flow``: Inputs) at the scale its width allows, in the orientation that needs fewer
-    pages, with a page break before a section that would not fit; the case and revision in
-    the header, the sheet and page number in the footer. Hidden sheets (Tables, the RFQ
-    catalogue) are not printed."""
+    Calculation, Purchasing; or ``flow``: Inputs) at the scale its width allows, in the
+    orientation that needs fewer pages, with a page break before a section that would not
+    fit; the case and revision in the header, the sheet and page number in the footer.
+    Hidden sheets (Tables, the RFQ catalogue) are not printed."""
     from openpyxl.utils import column_index_from_string
     letter = meta.get("units") == "inch"
     paper = "Letter" if letter else "A4"
