@@ -2,7 +2,7 @@
 (DesignEvaluation) and every candidate of a screen in numpy arrays (Candidates), with the
 compact candidate values (CandidateValues) and the blocks a large screen is cut in
 (grid_blocks); and the one interface (Evaluation) that these two and the workbook's cells
-(leadscrew.cells.Cells) implement, against what declare() calls."""
+(leadscrew.excel.cells.Cells) implement, against what declare() calls."""
 
 import ast
 import inspect
@@ -13,7 +13,7 @@ import pytest
 
 from leadscrew import model
 from leadscrew.cases import example_cases, load_case
-from leadscrew.cells import Cells
+from leadscrew.excel.cells import Cells
 from leadscrew.evaluations import (Candidates, CandidateValues, DesignEvaluation, Evaluation,
                                    grid_blocks)
 from leadscrew.margins import margin

@@ -300,7 +300,7 @@ def test_the_finder_of_formula_text_finds_it():
 
 
 def test_no_module_writes_formula_text_by_hand():
-    modules = sorted(_LIB.glob("excel/*.py")) + [_LIB / "cells.py"]
+    modules = sorted(_LIB.glob("excel/*.py"))
     found = {}
     for path in modules:
         rel = path.relative_to(_LIB).as_posix()
@@ -311,7 +311,7 @@ def test_no_module_writes_formula_text_by_hand():
             found[rel] = hits
     assert not found, f"formula text written by hand (use leadscrew.formula): {found}"
     assert {"excel/purchasing.py", "excel/inputs.py", "excel/catalogue.py", "excel/checks.py",
-            "excel/calculation.py", "excel/charts.py", "cells.py"} <= \
+            "excel/calculation.py", "excel/charts.py", "excel/cells.py"} <= \
         {p.relative_to(_LIB).as_posix() for p in modules}
 
 

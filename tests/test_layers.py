@@ -24,7 +24,7 @@ LAYERS = (
     ("schema", {"schema"}),
     ("topics", {"accuracy", "backlash", "life", "nuts", "resolution", "speed", "stiffness",
                 "supports", "threads", "thrust", "drive", "motion"}),
-    ("sizing", {"inputs", "results", "model", "evaluations", "cells", "sizing"}),
+    ("sizing", {"inputs", "results", "model", "evaluations", "sizing"}),
     ("cases and catalogues", {"catalogue", "selection", "compare", "cases", "case_writer",
                               "exercises"}),
     ("workbook and review", {"excel", "review", "export"}),

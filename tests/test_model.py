@@ -10,7 +10,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from leadscrew import cells, export
+from leadscrew import export
+from leadscrew.excel import cells
 from leadscrew.excel import calculation
 from leadscrew.accuracy import error_budget
 from leadscrew.cases import example_cases, load_case

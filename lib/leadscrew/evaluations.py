@@ -9,7 +9,7 @@ each quantity and check. Three evaluations implement it:
   (:func:`leadscrew.sizing.size_axis`);
 * :class:`Candidates`: every screened candidate at once in numpy arrays, the catalogue screen
   (:func:`leadscrew.selection.screen`);
-* :class:`leadscrew.cells.Cells`: the workbook's cells, each an Excel formula of named cells
+* :class:`leadscrew.excel.cells.Cells`: the workbook's cells, each an Excel formula of named cells
   that stores its value (:mod:`leadscrew.excel`).
 
 The two evaluations in numbers share the phase table and the inputs that are the same for every
@@ -47,7 +47,7 @@ def _not_given(evaluation, method):
 class Evaluation(abc.ABC):
     """What :func:`leadscrew.model.declare` asks of its evaluation ``ev``: the interface that
     :class:`DesignEvaluation` (floats, one design), :class:`Candidates` (numpy arrays, every
-    screened candidate) and :class:`leadscrew.cells.Cells` (Excel formulas, the workbook)
+    screened candidate) and :class:`leadscrew.excel.cells.Cells` (Excel formulas, the workbook)
     implement.
 
     A *value* is what the declaration computes with: a float in the report, an array in the
@@ -209,7 +209,7 @@ class Evaluation(abc.ABC):
         * report, candidates: ``fn`` of the whole columns at once (the candidates' values
           broadcast with :meth:`per_phase`).
         * workbook: ``fn`` of each phase's row of cells, written row by row into the Phases
-          sheet's column ``key`` (:data:`leadscrew.cells.PHASE_COLUMNS`); the range's
+          sheet's column ``key`` (:data:`leadscrew.excel.cells.PHASE_COLUMNS`); the range's
           expression.
         """
         raise NotImplementedError(_not_given(self, "phase_column"))

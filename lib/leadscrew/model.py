@@ -11,7 +11,7 @@ what the inputs are and what to do with each quantity and check:
   :func:`leadscrew.sizing.size_axis`.
 * :class:`leadscrew.evaluations.Candidates` evaluates numpy arrays over every screened
   candidate (screw × support pair × spans): :func:`leadscrew.selection.screen`.
-* :class:`leadscrew.cells.Cells` writes the workbook's Calculation sheet (a section for each
+* :class:`leadscrew.excel.cells.Cells` writes the workbook's Calculation sheet (a section for each
   ``ev.sheet``, a sub-heading for each ``ev.section``), each quantity a named cell whose
   formula is the kernel written with cell names (:mod:`leadscrew.excel`).
 
@@ -174,7 +174,7 @@ def declare(ev):
     """Every quantity and check of a sizing, on the evaluation ``ev`` (an
     :class:`leadscrew.evaluations.Evaluation`: :class:`~leadscrew.evaluations.DesignEvaluation`,
     :class:`~leadscrew.evaluations.Candidates` or the workbook's
-    :class:`~leadscrew.cells.Cells`), section by section in the workbook's order.
+    :class:`~leadscrew.excel.cells.Cells`), section by section in the workbook's order.
 
     ``ev.quantity`` is a result of the sizing (the report lists it); ``ev.step`` an
     intermediate the workbook shows in its own cell; ``ev.check`` a check of

@@ -25,10 +25,13 @@ The modules, in the order a workbook is written:
                           Tables sheet and its case block
 :mod:`.formats`           number formats of printed values and typed inputs
 :mod:`.inputs`            the input rows (:data:`INPUTS`) and the Inputs sheet
+:mod:`.cells`             the sizing's evaluation in cells (:class:`.cells.Cells`):
+                          each quantity of :func:`leadscrew.model.declare` a named
+                          cell, a live formula
 :mod:`.calculation`       the sheet set of one axis (:class:`AxisSheets`): the
                           Calculation sheet, its sections written by
-                          :class:`leadscrew.cells.Cells` through the interface
-                          :class:`leadscrew.cells.Sheets`, and the phase table
+                          :class:`leadscrew.excel.cells.Cells` through the interface
+                          :class:`leadscrew.excel.cells.Sheets`, and the phase table
 :mod:`.checks`            the Checks sheet (the checks, then the phase table)
 :mod:`.charts`            the charts at the foot of the Checks sheet
 :mod:`.candidates`        the Candidates sheet

@@ -1,6 +1,6 @@
 """The sheet set of one axis (:class:`AxisSheets`) and its Calculation sheet: the move's
 kinematics, then the sections that the one declaration of the sizing
-(:func:`leadscrew.model.declare`) writes through :class:`leadscrew.cells.Cells` (Thrust,
+(:func:`leadscrew.model.declare`) writes through :class:`leadscrew.excel.cells.Cells` (Thrust,
 Speed, Life or Nut, Accuracy, Drive), one below the other; and the phase table of the cycle,
 on the Checks sheet under the checks.
 
@@ -12,7 +12,7 @@ stored beside it; the Inputs (:mod:`.inputs`), Checks (:mod:`.checks`, with the 
 from openpyxl.styles import Alignment, Font
 from openpyxl.utils import get_column_letter
 
-from ..cells import Cells
+from .cells import Cells
 from ..formula import Expr, given, is_number, join, lookup, where
 from ..model import declare
 from ..motion import (cycles_dwell, move_time, peak_speed, phase_force, phase_max_speed,
@@ -45,8 +45,8 @@ class AxisSheets:
     and :func:`.charts.write_charts` from this object, the Calculation sheet and the phase
     table by :meth:`write_calculation`.
 
-    It is the :class:`leadscrew.cells.Sheets` that the declaration's cells
-    (:class:`leadscrew.cells.Cells`, :attr:`cells`) write through: the design and its report,
+    It is the :class:`leadscrew.excel.cells.Sheets` that the declaration's cells
+    (:class:`leadscrew.excel.cells.Cells`, :attr:`cells`) write through: the design and its report,
     ``names``, :meth:`i`, :meth:`qsheet`, :meth:`sub`, :meth:`q` and the phase table
     (``phases_ws``, the :class:`.book.Layout` of its sheet, ``phase_cols``, ``phase_rows``).
     The sheets read back of the cells only their public ``values``, ``checks`` and
@@ -121,7 +121,7 @@ class AxisSheets:
 
     def value_of(self, key):
         """The library's SI value of the quantity ``key``: the sizing report's; else the value
-        the declaration's cell was written with (:attr:`leadscrew.cells.Cells.values`: the
+        the declaration's cell was written with (:attr:`leadscrew.excel.cells.Cells.values`: the
         end-fixity factors and the buckling and speed constants that the charts plot, each
         worked out once, for its cell); else one of the move's kinematics
         (:meth:`_move_values`)."""
@@ -239,7 +239,7 @@ class AxisSheets:
     def write_calculation(self):
         """The Calculation sheet, one section below the other: the move's kinematics, then
         the sections of the one declaration (:func:`leadscrew.model.declare`, evaluated by
-        :class:`leadscrew.cells.Cells`: Thrust, Speed, Life or Nut, Accuracy, Drive); and the
+        :class:`leadscrew.excel.cells.Cells`: Thrust, Speed, Life or Nut, Accuracy, Drive); and the
         phase table of the cycle, under the checks on the Checks sheet
         (:func:`.checks.checks_sheet`), where the declaration adds the cycle time."""
         lay = self.qsheet("Move", "The kinematics of one move; the axial force, speed and "
@@ -292,7 +292,7 @@ class AxisSheets:
         """The phase table of the round trip on the sheet of the :class:`.book.Layout` ``lay``
         from its next row: a heading, the column headings and a row per phase (time,
         distance, speeds, acceleration, process and axial force; the declaration fills the
-        drive's columns, :data:`leadscrew.cells.PHASE_COLUMNS`) with the defined names
+        drive's columns, :data:`leadscrew.excel.cells.PHASE_COLUMNS`) with the defined names
         ``phase_<column>`` of its columns; the sheet's next row is then the second under the
         table."""
         n, i = self.n, self.i

@@ -13,7 +13,7 @@ from openpyxl.formatting.rule import FormulaRule
 from openpyxl.utils import get_column_letter
 
 from ..accuracy import class_deviation, class_hits, in_band
-from ..cells import accuracy_columns, accuracy_rows, standard_used
+from .cells import accuracy_columns, accuracy_rows, standard_used
 from ..formula import (Expr, absolute, blank, both, count_if, decimal_text, either, find,
                        iferror, index, join, left, length, lookup, maximum, mid, number_of, pi,
                        smallest, sumproduct, text_part, total, trim, vlookup, where)

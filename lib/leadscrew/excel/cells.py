@@ -18,19 +18,19 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from .accuracy import (STANDARD_ALIASES, accuracy_table, class_deviation, class_hits, class_rows,
+from ..accuracy import (STANDARD_ALIASES, accuracy_table, class_deviation, class_hits, class_rows,
                        class_variation)
-from .drive import screw_inertia_kernel
-from .formula import (Expr, blank, choose, given as filled, iferror, is_number, join, lookup,
+from ..drive import screw_inertia_kernel
+from ..formula import (Expr, blank, choose, given as filled, iferror, is_number, join, lookup,
                       lower, not_available, trim, vlookup, where)
-from .model import DERIVED
-from .supports import end_fixity_factor
-from .threads import (ACME_HALF_ANGLE, BALL_FRICTION, TRAPEZOIDAL_HALF_ANGLE, back_from_forward,
+from ..model import DERIVED
+from ..supports import end_fixity_factor
+from ..threads import (ACME_HALF_ANGLE, BALL_FRICTION, TRAPEZOIDAL_HALF_ANGLE, back_from_forward,
                       ball_backward, ball_forward, thread_backward, thread_efficiency_kernel)
-from .inputs import thread_mean_diameter
-from .errors import InputError
-from .evaluations import Evaluation
-from .life import reliability_factor
+from ..inputs import thread_mean_diameter
+from ..errors import InputError
+from ..evaluations import Evaluation
+from ..life import reliability_factor
 
 __all__ = ["Cells", "Sheets", "PHASE_COLUMNS", "accuracy_columns", "standard_used",
            "accuracy_rows"]
@@ -243,7 +243,7 @@ class Cells(Evaluation):
     # -- values of a screw from tables and properties, as formulas
     def _material(self, prop):
         if "material_modulus" not in self.axis.names:
-            from .data import material
+            from ..data import material
             mat = material(self.axis.screw.material)
             for p in ("modulus", "shear_modulus", "density", "expansion"):
                 kind = {"density": "density", "expansion": "thermal_expansion"}.get(p, "modulus")

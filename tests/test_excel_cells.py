@@ -1,6 +1,6 @@
-"""The workbook's evaluation of the sizing (leadscrew.cells): every cell a live formula of named
+"""The workbook's evaluation of the sizing (leadscrew.excel.cells): every cell a live formula of named
 cells that stores the value the report has, the lead-accuracy lookups as formulas, and the one
-interface between the cells and the workbook's sheets (:class:`leadscrew.cells.Sheets`, the
+interface between the cells and the workbook's sheets (:class:`leadscrew.excel.cells.Sheets`, the
 public values the sheets read back)."""
 
 import ast
@@ -10,10 +10,10 @@ import inspect
 import numpy as np
 import pytest
 
-from leadscrew import cells
+from leadscrew.excel import cells
 from leadscrew.accuracy import STANDARD_ALIASES
 from leadscrew.cases import example_cases, load_case
-from leadscrew.cells import PHASE_COLUMNS, accuracy_columns, accuracy_rows, standard_used
+from leadscrew.excel.cells import PHASE_COLUMNS, accuracy_columns, accuracy_rows, standard_used
 from leadscrew.data import data_dir
 from leadscrew import excel
 from leadscrew.excel import calculation
@@ -103,7 +103,7 @@ def _members(protocol):
 
 
 def test_cells_reads_and_calls_nothing_of_its_sheets_but_the_sheets_protocol(vertical):
-    """Every ``axis.X`` in leadscrew.cells is a member of :class:`leadscrew.cells.Sheets`, the
+    """Every ``axis.X`` in leadscrew.excel.cells is a member of :class:`leadscrew.excel.cells.Sheets`, the
     eight callbacks and the design with its report; the sheet set it is given has them all."""
     tree = ast.parse(inspect.getsource(cells.Cells))
     used = {node.attr for node in ast.walk(tree) if isinstance(node, ast.Attribute)
