@@ -1,5 +1,10 @@
-"""The command line, run as a user runs it: a subprocess on the example cases."""
+"""The command line, run as a user runs it on the example cases: in ``make check`` each
+command is a subprocess (``python -m leadscrew ...``: the exit status and the two streams as
+a shell sees them), in ``make test`` the same command through ``cli.main`` in this process
+(the same streams and status, without a Python start-up per command)."""
 
+import contextlib
+import io
 import json
 import re
 import subprocess
@@ -7,6 +12,7 @@ import sys
 
 import pytest
 
+from conftest import FULL
 from leadscrew.cases import example_cases
 from leadscrew.data import data_dir
 
@@ -14,8 +20,20 @@ CASES = data_dir() / "cases"
 
 
 def run(*args):
-    return subprocess.run([sys.executable, "-m", "leadscrew", *map(str, args)],
-                          capture_output=True, text=True, timeout=120)
+    """``python -m leadscrew *args``: a CompletedProcess with returncode, stdout, stderr."""
+    argv = [str(a) for a in args]
+    if FULL:
+        return subprocess.run([sys.executable, "-m", "leadscrew", *argv],
+                              capture_output=True, text=True, timeout=120)
+    from leadscrew.cli import main
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            status = main(argv)
+        except SystemExit as e:          # argparse's usage errors
+            status = e.code
+    return subprocess.CompletedProcess(["leadscrew", *argv], status or 0, out.getvalue(),
+                                       err.getvalue())
 
 
 @pytest.mark.parametrize("path", example_cases(), ids=lambda p: p.name)
