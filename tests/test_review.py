@@ -237,13 +237,19 @@ HOSTILE = ["../../etc/passwd", "/etc/cron.d/evil.xlsx", "..\\..\\windows\\evil.x
            "report.xlsx.exe", "$(rm -rf ~).xlsx"]
 
 
+@pytest.fixture(scope="module")
+def thrust_view():
+    """One ThrustView for the file-name tests (each points its exporter elsewhere)."""
+    return views.ThrustView()
+
+
 @pytest.mark.parametrize("name", HOSTILE)
-def test_a_hostile_file_name_is_made_safe(name, tmp_path):
+def test_a_hostile_file_name_is_made_safe(name, tmp_path, thrust_view):
     safe = views.safe_filename(name)
     assert re.fullmatch(r"[A-Za-z0-9_][A-Za-z0-9._-]*\.xlsx", safe), safe
     assert ".." not in safe and "/" not in safe and "\\" not in safe
     assert len(safe) <= 125 and safe.split(".")[0].upper() not in ("CON", "NUL")
-    v = views.ThrustView()
+    v = thrust_view
     folder = tmp_path / "out"
     v.exporter.folder.value = folder
     v.exporter.filename.value = name
