@@ -258,3 +258,24 @@ def test_case_file_axial_load_on_whirl():
     assert loads_case(dumps_case(on)).axis().installation.axial_load_on_whirl is True
     with pytest.raises(CaseError, match="axial_load_on_whirl.*true or false"):
         loads_case(text.replace('form = "euler"', 'form = "euler"\naxial_load_on_whirl = "yes"'))
+
+
+def test_a_preload_lifted_off_by_the_peak_load_fails_its_check():
+    """A preloaded nut keeps zero backlash only while the peak force stays below 2^(3/2)·F_pr
+    (Hertz contact, deflection ∝ F^(2/3): the loaded half at twice the preload deflection
+    carries 2^(3/2)·F_pr when the other half comes free; HIWIN's preload-lost load). The
+    vertical axis's 300 N preload is lost at 848.5 N: its 318 N peak keeps it, four times
+    the mass lifts it off and the axis fails, whatever the backlash requirement says."""
+    from leadscrew.cases import load_case
+    from leadscrew.data import data_dir
+    ax = load_case(data_dir() / "cases" / "vertical_axis.toml").axis()
+    objs = [ax.axis, ax.profile, ax.screw, ax.installation, ax.motor, ax.requirements]
+    rep = size_axis(*objs)
+    kept = rep.check("preload_lift_off")
+    assert kept.limit == pytest.approx(2 ** 1.5 * 300.0) == pytest.approx(848.528, abs=1e-3)
+    assert kept.value == pytest.approx(rep.quantities["peak_force"][0]) and kept.passed
+    objs[0] = replace(ax.axis, mass=4 * ax.axis.mass)
+    heavy = size_axis(*objs)
+    lost = heavy.check("preload_lift_off")
+    assert lost.value > lost.limit == kept.limit and not lost.passed and not heavy.passed
+    assert lost.margin == pytest.approx(1 - lost.value / lost.limit)

@@ -34,8 +34,8 @@ lead deviation) are *derived inputs* (:data:`DERIVED`), evaluated per screw.
 """
 
 from .accuracy import elastic, lead_deviation, thermal, travel_variation, worst_case_varied
-from .backlash import FLANKS, drag, effective_backlash, flank_sign, preload_coefficient, \
-    preload_limit
+from .backlash import FLANKS, drag, effective_backlash, flank_sign, lost, \
+    preload_coefficient, preload_limit
 from .data import material
 from .drive import inertia_at_motor, inertia_ratio, motor_speed, \
     phase_energy, phase_power, phase_torque, regenerated, total_inertia, \
@@ -72,6 +72,7 @@ CHECK_DECLARATIONS = (
     ("static_safety", "static safety factor", "min"),
     ("life", "rating life", "min"),
     ("preload", "preload within limit", "max"),
+    ("preload_lift_off", "preload kept under the peak load", "max"),
     ("nut_rating", "nut load rating", "max"),
     ("nut_pressure", "nut bearing pressure", "max"),
     ("nut_pv", "nut PV (pressure × sliding speed)", "max"),
@@ -208,7 +209,7 @@ def declare(ev):
     w_max = _critical_speed(ev, peak, E, f_speed, K_buckling)
     _dn_limit(ev, w_max)
     # the nut: a ball nut's life (the Life section), a thread nut's rating and flanks (Nut)
-    _life(ev)
+    _life(ev, peak)
     _nut_rating(ev, peak)
     _nut(ev, peak, w_max)
     _accuracy(ev, peak, stiff, k_axis)
@@ -509,14 +510,19 @@ def _dn_limit(ev, w_max):
                      lambda: f"DN = {v('screw.dn_limit'):g} mm·rpm")
 
 
-def _life(ev):
+def _life(ev, peak):
     """The Life section of a ball nut: the equivalent load of the duty cycle (a preloaded nut's
     phase loads with the preload), the rating on the ISO basis, the rating life in
     revolutions, hours and travel against the required life, the dynamic rating that one
-    needs, and the preload against its limit.
+    needs, the preload against its limit, and the peak force ``peak`` against the load that
+    lifts the preload off (past it the relieved nut half separates and the backlash returns).
 
     Sources: ISO 3408-5 (ratings, life, reliability factor); THK, "Service life"; HIWIN
-    §3.7.2, formulas F 3.7 (a preloaded nut) (:mod:`leadscrew.life`)."""
+    §3.7.2, formulas F 3.7 (a preloaded nut) (:mod:`leadscrew.life`); HIWIN Ball Screws
+    Technical Information, preload: the external load 2^(3/2)·F_pr at which a double-nut
+    preload is lost, from Hertz contact (deflection ∝ load^(2/3): the loaded half at twice
+    the preload's deflection carries 2^(3/2)·F_pr when the other is unloaded;
+    :func:`leadscrew.backlash.preload_lost_load`)."""
     v, q, step, check = ev.value, ev.quantity, ev.step, ev.check
     t, dist = ev.phase("time"), ev.phase("distance")
     per = ev.per_phase
@@ -563,6 +569,11 @@ def _life(ev):
                 if on:
                     check("preload", preload, v("screw.preload_limit"), "force",
                           lambda: ev.text("screw.preload_method"))
+                    F_lost = q("preload_lost_load", "force", "axial load that unloads the "
+                               "relieved nut half, 2^(3/2)·preload (past it the backlash "
+                               "returns)", lost(preload))
+                    check("preload_lift_off", peak, F_lost, "force",
+                          lambda: "HIWIN: preload lost at 2^(3/2)·F_pr")
 
 
 def _nut_rating(ev, peak):
