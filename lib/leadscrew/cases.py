@@ -86,6 +86,12 @@ def _choices(name):
     return schema.choices(_CHOICE_LISTS[name])
 
 
+#: whole-number fields a case file reads as plain numbers (8 or 8.0; 2.5 is refused by the
+#: schema): the engine holds them as floats (Motor's defaults), so a case written back from
+#: the objects may write 8.0
+_COUNTS_AS_NUMBERS = {("motor", "counts_per_rev"), ("motor", "microsteps")}
+
+
 def _case_kind(f):
     """How a case file writes the schema field ``f``: a key of UNITS (a number with a unit),
     'number', 'int', 'text', 'supports', 'bool', 'choice' or 'external_force'."""
@@ -97,7 +103,7 @@ def _case_kind(f):
         return "choice"
     if f.kind in ("text", "bool"):
         return f.kind
-    if f.whole:
+    if f.whole and (f.group, f.name) not in _COUNTS_AS_NUMBERS:
         return "int"
     return case_kind(f.kind) or "number"      # 'small_length' is written as a 'length'
 
@@ -411,7 +417,24 @@ def build_section(source, path, cls, values, raw):
         raise CaseError(source, path, e.value, f"{e.parameter}: {e.allowed}") from None
 
 
-def _axis_case(source, prefix, name, tables):
+def _check_spans(source, prefix, tables, profile, inst, screw, units):
+    """:func:`leadscrew.sizing.check_spans` on a loaded axis, the span named by its path and
+    shown as written, the need in the case's units."""
+    from .sizing import check_spans
+    from .units import inch, mm
+    size, unit = (inch, "in") if units == "inch" else (mm, "mm")
+    try:
+        check_spans(profile.stroke, inst.buckling_length, inst.speed_span,
+                    None if screw is None else screw.nut_length,
+                    show=lambda x: f"{x / size:,.6g} {unit}")
+    except InputError as e:
+        field_ = e.parameter.split(".", 1)[1]
+        raw = tables.get("installation") or {}
+        path = f"{_origin(raw, field_, prefix + 'installation')}.{field_}"
+        raise CaseError(source, path, raw.get(field_, e.value), e.allowed) from None
+
+
+def _axis_case(source, prefix, name, tables, units="metric"):
     for key in tables:
         if key not in AXIS_TABLES:
             raise _unknown(source, prefix.rstrip(".") or "(top level)", key, AXIS_TABLES)
@@ -431,6 +454,7 @@ def _axis_case(source, prefix, name, tables):
     screw = None
     if tables.get("screw") is not None:
         screw = _screw(source, prefix + "screw", tables["screw"], inst)
+    _check_spans(source, prefix, tables, built["profile"], inst, screw, units)
     return AxisCase(name, built["axis"], built["profile"], inst, built.get("motor"),
                     built.get("requirements", Requirements()), screw, selection)
 
@@ -560,14 +584,15 @@ def loads_case(text, source="<string>"):
                                 "workbook's sheet and cell names ignore case)")
             if not isinstance(tables, dict):
                 raise CaseError(source, f"axes.{ax}", tables, "must be a table of an axis")
-            axes[ax] = _axis_case(source, f"axes.{ax}.", ax, _with_defaults(defaults, tables))
+            axes[ax] = _axis_case(source, f"axes.{ax}.", ax, _with_defaults(defaults, tables),
+                                  units)
         machine = True
     else:
         if "defaults" in raw:
             raise CaseError(source, "defaults", Shown("[defaults]"), "is for a machine case "
                             "(with [axes.X] ...): a single-axis case writes its tables directly")
         tables = {k: v for k, v in raw.items() if k in AXIS_TABLES}
-        axes = {"main": _axis_case(source, "", "main", tables)}
+        axes = {"main": _axis_case(source, "", "main", tables, units)}
         machine = False
     return Case(name=name, axes=axes, revision=str(raw.get("revision", "")), date=date,
                 units=units, quantity=quantity, notes=str(raw.get("notes", "")),

@@ -9,6 +9,7 @@ import math
 from dataclasses import dataclass
 
 from . import schema
+from .data import material
 from .errors import InputError
 from .formula import formula
 from .life import reliability_factor
@@ -25,6 +26,12 @@ __all__ = ["Screw", "Installation", "Requirements", "thread_mean_diameter"]
 def thread_mean_diameter(nominal_diameter, root_diameter):
     """Mean (pitch) diameter of a thread, (nominal + root)/2 [m]."""
     return (nominal_diameter + root_diameter) / 2
+
+
+def _root_core_inertia(root_diameter, length, density):
+    """Inertia of a solid cylinder of the root diameter over the screw's length, π·ρ·d_r⁴·L/32
+    [kg·m²]: the least a threaded shaft holds."""
+    return math.pi * density * root_diameter ** 4 * length / 32
 
 
 @dataclass(frozen=True)
@@ -79,6 +86,60 @@ class Screw:
                     raise InputError(name, None, "must be given for a ball screw")
         if self.efficiency is None and self.kind != "ball" and self.friction is None:
             raise InputError("friction", None, "or efficiency must be given for a thread screw")
+        self._check_geometry()
+        if self.back_efficiency is not None and \
+                self.back_efficiency > self.forward_efficiency * (1 + 1e-12):
+            # Shigley, power screws: raising η1 = tanλ·(cos φn − f·tanλ)/(cos φn·tanλ + f),
+            # lowering η2 = (cos φn − f/tanλ)/(cos φn + f·tanλ), and η2 <= η1 for every
+            # friction f >= 0 (equal only without friction); a ball screw's
+            # η1 = (1 − μ·tanλ)/(1 + μ/tanλ) >= η2 = (1 − μ/tanλ)/(1 + μ·tanλ) likewise (THK
+            # General Catalog, "Ball Screw efficiency"). A larger η2 eased the braking and
+            # lowering torques (issue 18)
+            raise InputError("back_efficiency", self.back_efficiency,
+                             f"must be <= the forward efficiency {self.forward_efficiency:.4g} "
+                             "(friction loses power both ways: η2 <= η1, Shigley, power "
+                             "screws)")
+        if self.inertia is not None:
+            # the threaded shaft holds a solid core of the root diameter: a journal turned
+            # below the root at the ends, or a hollow shaft's bore (hollow ball screws bore
+            # about half the root diameter, 1/16 of the core's inertia), remove far less than
+            # half of it; a smaller inertia is a typing or unit error, and it eased the
+            # inertia-ratio and torque checks (issue 18)
+            core = _root_core_inertia(self.root_diameter, self.length,
+                                     material(self.material)["density"])
+            if self.inertia < 0.5 * core:
+                raise InputError("inertia", self.inertia,
+                                 f"must be at least half the inertia of a solid cylinder of "
+                                 f"the root diameter {self.root_diameter:g} m over the screw "
+                                 f"length {self.length:g} m ({0.5 * core:.4g} kg·m² of "
+                                 f"{core:.4g} kg·m²; blank: a solid cylinder of the nominal "
+                                 "diameter)", "kg·m²")
+
+    def _check_geometry(self):
+        """The diameters of a screw lie where its construction puts them."""
+        d, d_r = self.nominal_diameter, self.root_diameter
+        D = self.ball_center_diameter
+        if D is not None and not d_r < D <= 2 * d - d_r:
+            # The balls sit in the screw's groove, whose bottom is the root: the ball-centre
+            # (pitch circle) diameter lies above the root diameter by at least a ball
+            # diameter's share, and the ball centre is at most one groove depth (d − d_r)/2
+            # above the shaft's outer diameter, the nut's groove holding the rest of the
+            # ball (THK WTF2040: d 20, d_r 17.5, D 20.75 mm; HIWIN gives D as the nominal
+            # size). 2 mm on a 17.5 mm root raised the DN speed limit tenfold (issue 18).
+            raise InputError("ball_center_diameter", D,
+                             f"must lie above the root diameter {d_r:g} m and at most one "
+                             f"groove depth above the nominal diameter {d:g} m, i.e. in "
+                             f"({d_r:g}, {2 * d - d_r:g}] m (the balls ride in the screw's "
+                             "groove)", "m")
+        d2 = self.pitch_diameter
+        if d2 is not None and not d_r < d2 < d:
+            # the pitch cylinder of a thread cuts it where ridge and groove are equally wide,
+            # between the root and the crest (ASME B1.5 Acme, ISO 2904 trapezoidal tables);
+            # a 1 µm pitch diameter made the lead angle, and the efficiency, absurd
+            raise InputError("pitch_diameter", d2,
+                             f"must lie between the root diameter {d_r:g} m and the nominal "
+                             f"diameter {d:g} m (the pitch cylinder cuts the thread between "
+                             "root and crest)", "m")
 
     @property
     def thread_half_angle(self):

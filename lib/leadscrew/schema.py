@@ -273,8 +273,9 @@ FIELDS = (
        "non_negative", high=1e4),
     _f("installation", "axial_load_on_whirl", None,
        "critical-speed check under the peak axial force (yes/no)", "bool"),
-    _f("motor", "rotor_inertia", "inertia", "rotor inertia", "non_negative", high=1e3,
-       least_positive=least_positive_of("inertia")),
+    # a rotor inertia of 0 is not a motor: every rotor has one (the maker's catalogue gives
+    # J_m), and 0 left the inertia-ratio check out, a wrong pass (issue 18)
+    _f("motor", "rotor_inertia", "inertia", "rotor inertia", high=1e3),
     _f("motor", "rated_torque", "torque", "rated (continuous) torque", optional=True,
        high=1e5),
     _f("motor", "peak_torque", "torque", "peak torque", optional=True, high=1e5),
@@ -283,9 +284,11 @@ FIELDS = (
     _f("motor", "gear_ratio", "ratio", "gear ratio (motor rev per screw rev)", high=1e4,
        low=1e-3),
     _f("motor", "gear_efficiency", "ratio", "gear efficiency", "fraction", low=0.01),
-    _f("motor", "counts_per_rev", "count", "encoder counts or steps per rev", "at_least_1",
+    # whole numbers: an encoder gives whole counts, a stepper whole steps per revolution, a
+    # drive whole microsteps per step (2.5 microsteps is no drive setting; issue 18)
+    _f("motor", "counts_per_rev", "count", "encoder counts or steps per rev", "whole",
        optional=True, high=1e9),
-    _f("motor", "microsteps", "count", "microsteps per step", "at_least_1", high=1e6),
+    _f("motor", "microsteps", "count", "microsteps per step", "whole", high=1e6),
     _f("motor", "inertia_ratio_limit", "ratio", "largest load/rotor inertia ratio", high=1e6,
        low=0.01),
     _f("requirements", "life_hours", "hours", "required rating life", optional=True, high=1e7),

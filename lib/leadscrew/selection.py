@@ -124,6 +124,19 @@ def _catalogue_candidates(selection, length):
     return tuple(screws), np.array(limits, dtype=float)
 
 
+#: what rejects a candidate whose spans cannot hold the nut's travel (sizing.check_spans)
+SPANS_SHORT = "span shorter than the nut's travel"
+
+
+def _spans_hold(stroke, screws, screw_index, buckling_length, speed_span):
+    """Per candidate: the buckling length at least the stroke, the speed span at least the
+    stroke plus the screw's thread-nut length (:func:`leadscrew.sizing.check_spans`)."""
+    nut = np.array([0.0 if s.nut_length is None else s.nut_length for s in screws])
+    tol = 1 - 1e-12
+    return ((np.asarray(buckling_length) >= stroke * tol)
+            & (np.asarray(speed_span) >= (stroke + nut[np.asarray(screw_index)]) * tol))
+
+
 @dataclass
 class SelectionResult:
     """The screened candidates: margins of every check, the governing check, pass or fail.
@@ -255,7 +268,8 @@ class SelectionResult:
         """Per candidate: what rejects it, or '' when it passes: its least-margin failing check
         by name ('ball nut DN limit', :data:`CHECK_NAMES`), 'catalogue length' when the screw is
         longer than the maker lists, 'screw too short' when the stroke or a span does not fit
-        on it, :data:`BELOW_MINIMUM` when every check passes by less than
+        on it, :data:`SPANS_SHORT` when a span cannot hold the nut's travel,
+        :data:`BELOW_MINIMUM` when every check passes by less than
         :attr:`required_margin`. ``index`` (candidate indices): for those candidates only,
         in that order (the same as ``rejected_by()[index]``)."""
         idx = np.arange(self.count) if index is None else np.asarray(index, dtype=np.intp)
@@ -265,7 +279,11 @@ class SelectionResult:
         if self.length_ok is not None:
             out = np.where(~self.length_ok[idx] & (out == ""), "catalogue length", out)
         if self.fits is not None:
-            out = np.where(~self.fits[idx], "screw too short", out)
+            spans = np.ones(len(idx), bool) if self.axis_case is None else _spans_hold(
+                self.axis_case.profile.stroke, self.screws, self.screw_index[idx],
+                self.buckling_length[idx], self.speed_span[idx])
+            out = np.where(~self.fits[idx], np.where(spans, "screw too short", SPANS_SHORT),
+                           out)
         below = (gm >= 0) & (gm < self.required_margin) & self._buildable(idx)
         out = np.where(below, BELOW_MINIMUM, out)
         return out
@@ -619,6 +637,8 @@ def screen(axis_case, screws=None, *, supports=None, spans=None, max_lengths=Non
     longest = lengths[:, None] * tol
     fits = ((ax.profile.stroke <= longest) & (Lb[None, :n_mountings] <= longest)
             & (Ls[None, :n_mountings] <= longest)).reshape(-1)
+    # and the spans hold the nut's travel (sizing.check_spans, which the report raises)
+    fits &= _spans_hold(ax.profile.stroke, screws, si, Lb, Ls)
     result = SelectionResult(name or ax.name, screws, si, b_sup, v_sup,
                              Lb, Ls, _MarginTable(checked), values, length_ok, inst, ax, fits)
     result.__dict__["_governing"] = governing     # the cached property, worked out above

@@ -60,6 +60,35 @@ def check_fits(length, stroke, buckling_length, speed_span):
                              "m")
 
 
+def check_spans(stroke, buckling_length, speed_span, nut_length=None, show=None):
+    """Refuse spans too short for the stroke the nut travels [m] (scalars): the nut-to-bearing
+    length at least the stroke, the span between the bearings at least the stroke plus the
+    length of a thread nut (``nut_length``; None: 0). ``show`` writes a length for the message
+    (default in metres). A shorter span made the critical speed and the column load of a
+    shaft the nut cannot run on: a 1 mm span with a 1,000 mm stroke turned the critical speed
+    from FAIL to PASS (issue 18).
+
+    Physically: the nut travels the stroke between the two bearings, so the span between them
+    holds the stroke and the nut's own length; the thrust bearing is at one end of that
+    travel, so the nut's farthest position is at least a stroke from it (the axial stiffness
+    takes the nut over [buckling length − stroke, buckling length]: leadscrew.stiffness)."""
+    show = show or (lambda x: f"{x:.6g} m")
+    nut = 0.0 if nut_length is None else nut_length
+    tol = 1 - 1e-12
+    if buckling_length < stroke * tol:
+        raise InputError("installation.buckling_length", float(buckling_length),
+                         f"must be at least the stroke ({show(stroke)}): the nut travels the "
+                         "stroke, so its farthest position is at least that far from the "
+                         "thrust bearing", "m")
+    need = stroke + nut
+    if speed_span < need * tol:
+        what = "the stroke plus the nut length" if nut_length is not None else \
+            "the stroke (plus the nut's length)"
+        raise InputError("installation.speed_span", float(speed_span),
+                         f"must be at least {what} ({show(need)}): the nut travels the "
+                         "stroke between the bearings", "m")
+
+
 def size_axis(axis, profile, screw, installation, motor=None, requirements=None, name="axis"):
     """Run one axis and one screw through every check of the article and the duty cycle.
 
@@ -92,6 +121,8 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
     req = requirements or Requirements()
     check_fits(screw.length, profile.stroke, installation.buckling_length,
                installation.speed_span)
+    check_spans(profile.stroke, installation.buckling_length, installation.speed_span,
+                screw.nut_length)
     design = Design(axis, profile, screw, installation, motor, req)
     evaluation = Report(design, phases(axis, profile, screw.lead), declared_check)
     declare(evaluation)

@@ -17,6 +17,10 @@ from .schematic import SUPPORT_LABELS
 
 #: moving mass of a section's exported axis [kg]: small, so that inertia adds almost nothing
 EXPORT_MASS = 1.0
+#: rotor inertia of a section's exported motor where the section has none [kg·m²]: a NEMA 23
+#: stepper's 300 g·cm² (as the article's axis, data/cases/article_acme.toml). A motor has a
+#: rotor: a rotor inertia of 0 is refused (it left the inertia-ratio check out; issue 18)
+EXPORT_ROTOR_INERTIA = 300e-7
 #: a slow move: 10 mm/s, 0.1 m/s² (inertia 0.1 N on EXPORT_MASS)
 SLOW_SPEED, SLOW_ACCELERATION = 10 * mm, 0.1
 #: screw used where a section has no screw geometry (04 backlash, 03 accuracy)

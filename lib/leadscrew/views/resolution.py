@@ -9,7 +9,7 @@ from ..motion import Axis
 from ..units import deg, in_s, inch, lbf, lbf_in, rpm
 from .base import SectionView
 from .controls import ChoiceControl, NumberControl
-from .defaults import EXPORT_MASS, lead_control, move_at, thread_screw
+from .defaults import EXPORT_MASS, EXPORT_ROTOR_INERTIA, lead_control, move_at, thread_screw
 from .plots import decade_limits, demand_line, point_marker, set_level, side_legend
 from .tables import Row
 
@@ -78,12 +78,12 @@ class ResolutionView(SectionView):
         "move. Screw: a single-start Acme thread of the view's lead and efficiency, 0.75-in "
         "root, nominal = root + lead, 24 in long, fixed-supported over 20 in. Motor: the view's "
         "torque as its peak torque, its top speed, counts and microsteps; rotor inertia "
-        "unknown (0).")
+        "not known to the section: a NEMA 23 stepper's 300 g·cm².")
 
     def export_objects(self, x):
         screw = thread_screw(0.75 * inch, x["lead"], 24 * inch, efficiency=x["efficiency"])
         inst = Installation(buckling_length=20 * inch, speed_span=20 * inch)
-        motor = Motor(rotor_inertia=0.0, peak_torque=x["motor_torque"],
+        motor = Motor(rotor_inertia=EXPORT_ROTOR_INERTIA, peak_torque=x["motor_torque"],
                       max_speed=x["motor_speed"], counts_per_rev=x["counts"],
                       microsteps=x["microsteps"])
         axis = Axis(mass=EXPORT_MASS, external_force=x["need_force"])

@@ -8,8 +8,8 @@ from ..motion import Axis
 from ..units import inch, lbf, lbf_in
 from .base import SectionView
 from .controls import ChoiceControl, NumberControl, length_control
-from .defaults import (EXPORT_MASS, convention_choice, lead_control, length_grid,
-                       placeholder_ball, root_diameter_control, screw_length_control,
+from .defaults import (EXPORT_MASS, EXPORT_ROTOR_INERTIA, convention_choice, lead_control,
+                       length_grid, placeholder_ball, root_diameter_control, screw_length_control,
                        slow_move, support_choice, thread_screw)
 from .plots import (capacity_marker, decade_limits, demand_line, lesson_axes, nice_ceil,
                     point_marker, set_level, side_legend)
@@ -131,7 +131,7 @@ class ThrustView(SchematicMixin, SectionView):
         "efficiency, nut rating and nut length (bearing pressure and PV checked). Ball nut: its ratings are placeholders (C0a = Ca = 2 x "
         "peak thrust). Bearings at the screw's ends (critical-speed span = screw length), "
         "both spans on the chosen supports. Motor: the torque available as its peak torque, "
-        "rotor inertia unknown (0).")
+        "rotor inertia not known to the section: a NEMA 23 stepper's 300 g·cm².")
 
     def export_objects(self, x):
         peak, cont = x["peak"], x["continuous"]
@@ -148,7 +148,7 @@ class ThrustView(SchematicMixin, SectionView):
         inst = Installation(buckling_length=x["length"], speed_span=length,
                             buckling_supports=x["supports"], speed_supports=x["supports"],
                             convention=x["convention"], buckling_safety=x["safety_factor"])
-        motor = Motor(rotor_inertia=0.0, peak_torque=x["motor_torque"])
+        motor = Motor(rotor_inertia=EXPORT_ROTOR_INERTIA, peak_torque=x["motor_torque"])
         return axis, slow_move(x["length"]), screw, inst, motor, Requirements()
 
     def _build_plot(self):
