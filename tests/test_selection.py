@@ -334,7 +334,10 @@ def test_the_screw_inputs_kept_between_screens_follow_the_stroke():
     it, and the second screen's accuracy margins are its own reports'."""
     ax = load_case(CASES / "vertical_axis.toml").axis()
     first = screen(ax)
-    longer = replace(ax, profile=replace(ax.profile, stroke=1.3 * ax.profile.stroke))
+    inst = ax.installation         # the spans hold the longer stroke (sizing.check_spans)
+    longer = replace(ax, profile=replace(ax.profile, stroke=1.3 * ax.profile.stroke),
+                     installation=replace(inst, buckling_length=1.3 * inst.buckling_length,
+                                          speed_span=1.3 * inst.speed_span))
     again = screen(longer)
     j = KEYS.index("accuracy")
     assert not np.allclose(first.margins[:, j], again.margins[:, j], equal_nan=True)

@@ -198,7 +198,10 @@ def _letter_case(screw_length=None, **inst_kw):
     from leadscrew.data import data_dir
     ax = load_case(data_dir() / "cases" / "thk_transfer.toml").axis()
     inst = replace(ax.installation, **inst_kw) if inst_kw else ax.installation
-    screw = replace(ax.screw, length=screw_length) if screw_length else ax.screw
+    # a longer shaft has its inertia per length (THK's 1.23e-3 kg·cm²/mm), not the 1.2 m one's
+    screw = replace(ax.screw, length=screw_length,
+                    inertia=ax.screw.inertia * screw_length / ax.screw.length) \
+        if screw_length else ax.screw
     return ax, size_axis(ax.axis, ax.profile, screw, inst, ax.motor, ax.requirements)
 
 

@@ -279,10 +279,14 @@ class SelectionResult:
         if self.length_ok is not None:
             out = np.where(~self.length_ok[idx] & (out == ""), "catalogue length", out)
         if self.fits is not None:
-            spans = np.ones(len(idx), bool) if self.axis_case is None else _spans_hold(
-                self.axis_case.profile.stroke, self.screws, self.screw_index[idx],
-                self.buckling_length[idx], self.speed_span[idx])
-            out = np.where(~self.fits[idx], np.where(spans, "screw too short", SPANS_SHORT),
+            short = np.ones(len(idx), bool)       # the screw is too short: said first
+            if self.axis_case is not None:
+                stroke = self.axis_case.profile.stroke
+                length = np.array([s.length for s in self.screws])[self.screw_index[idx]]
+                longest = length * (1 + 1e-12)
+                short = ((stroke > longest) | (self.buckling_length[idx] > longest)
+                         | (self.speed_span[idx] > longest))
+            out = np.where(~self.fits[idx], np.where(short, "screw too short", SPANS_SHORT),
                            out)
         below = (gm >= 0) & (gm < self.required_margin) & self._buildable(idx)
         out = np.where(below, BELOW_MINIMUM, out)
