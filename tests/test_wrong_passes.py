@@ -118,3 +118,160 @@ def test_the_python_api_refuses_the_same():
     with pytest.raises(InputError, match="installation.speed_span: got 0.001 m"):
         size_axis(ax.axis, ax.profile, ax.screw, replace(ax.installation, speed_span=0.001),
                   ax.motor, ax.requirements)
+
+
+# --- item 5: silent changes on import -------------------------------------------------------
+
+def _book(tmp_path, name, edit):
+    """Example case ``name`` exported, edited by ``edit(workbook)`` with openpyxl and saved:
+    the path."""
+    import openpyxl
+    from leadscrew.cases import load_case
+    from leadscrew.excel import export_case
+    path = export_case(load_case(next(p for p in example_cases() if p.name == name)),
+                       str(tmp_path / "book.xlsx"), overwrite=True)
+    wb = openpyxl.load_workbook(path)
+    edit(wb)
+    wb.save(path)
+    return path
+
+
+def _input_cell(wb, key, sheet="Inputs"):
+    ws = wb[sheet]
+    for row in ws.iter_rows(min_row=6, max_col=7):
+        if row[6].value == key:
+            return row[2]
+    raise AssertionError(key)
+
+
+def _set(key, value, sheet="Inputs"):
+    def edit(wb):
+        _input_cell(wb, key, sheet).value = value
+    return edit
+
+
+def _meta_cell(wb, label):
+    (sheet, ref), = wb.defined_names["case_meta"].destinations
+    for r in wb[sheet][ref.replace("$", "")]:
+        if r[0].value == label:
+            return r[1]
+    raise AssertionError(label)
+
+
+def import_refused(path, *words):
+    from leadscrew.excel.readback import read_case
+    with pytest.raises(InputError) as info:
+        read_case(path)
+    message = str(info.value)
+    for w in words:
+        assert w in message, message
+    return message
+
+
+def _where(tmp_path, name, key, sheet="Inputs"):
+    """The cell reference 'Inputs!C7' of ``key``."""
+    import openpyxl
+    from leadscrew.cases import load_case
+    from leadscrew.excel import export_case
+    path = export_case(load_case(next(p for p in example_cases() if p.name == name)),
+                       str(tmp_path / "ref.xlsx"), overwrite=True)
+    return f"{sheet}!{_input_cell(openpyxl.load_workbook(path), key, sheet).coordinate}"
+
+
+@pytest.mark.parametrize("name, key", [
+    ("vertical_axis.toml", "axis.orientation"),        # became horizontal: 318 -> 74 N
+    ("vertical_axis.toml", "axis.friction"),           # became the default 0
+    ("vertical_axis.toml", "screw.preload_method"),
+    ("vertical_axis.toml", "installation.axial_load_on_whirl"),
+    ("vertical_axis.toml", "installation.speed_margin"),
+    ("teaching.toml", "motor.microsteps"),
+])
+def test_a_blank_required_cell_is_refused_not_defaulted(tmp_path, name, key):
+    where = _where(tmp_path, name, key)
+    import_refused(_book(tmp_path, name, _set(key, None)), where, "blank")
+
+
+def test_a_blank_optional_cell_stays_no_value(tmp_path):
+    from leadscrew.excel.readback import read_case
+    back = read_case(_book(tmp_path, "vertical_axis.toml", _set("requirements.accuracy", None)))
+    assert back.axis().requirements.accuracy is None
+
+
+@pytest.mark.parametrize("text", ["1_000", "1,000", "nan", "inf", "0x10", "25 kg", "½"])
+def test_text_a_spreadsheet_does_not_read_as_a_number_is_refused(tmp_path, text):
+    where = _where(tmp_path, "vertical_axis.toml", "axis.mass")
+    import_refused(_book(tmp_path, "vertical_axis.toml", _set("axis.mass", text)), where,
+                   "number")
+
+
+def test_a_number_typed_as_text_is_read_as_the_spreadsheet_reads_it(tmp_path):
+    from leadscrew.excel.readback import read_case
+    back = read_case(_book(tmp_path, "vertical_axis.toml", _set("axis.mass", " 30 ")))
+    assert back.axis().axis.mass == 30.0
+
+
+@pytest.mark.parametrize("key, value", [("screw.designation", "=A1&\"x\""),
+                                        ("axis.mass", "=20+5"),
+                                        ("axis.orientation", "=\"vertical-up\"")])
+def test_a_formula_in_an_input_cell_is_refused(tmp_path, key, value):
+    where = _where(tmp_path, "vertical_axis.toml", key)
+    import_refused(_book(tmp_path, "vertical_axis.toml", _set(key, value)), where, "formula")
+
+
+def test_a_non_integer_count_is_refused(tmp_path):
+    where = _where(tmp_path, "teaching.toml", "motor.microsteps")
+    import_refused(_book(tmp_path, "teaching.toml", _set("motor.microsteps", 2.5)), where,
+                   "whole")
+
+
+def test_a_non_integer_quantity_is_refused(tmp_path):
+    def edit(wb):
+        _meta_cell(wb, "quantity").value = 2.5
+    message = import_refused(_book(tmp_path, "vertical_axis.toml", edit), "quantity", "2.5",
+                             "whole")
+    assert "Tables!B" in message, message
+
+
+@pytest.mark.parametrize("label", ["quantity", "name", "machine"])
+def test_a_blank_case_cell_is_refused(tmp_path, label):
+    def edit(wb):
+        _meta_cell(wb, label).value = None
+    import_refused(_book(tmp_path, "vertical_axis.toml", edit), label, "Tables!B")
+
+
+def test_a_missing_case_meta_name_is_refused(tmp_path):
+    """Without it the revision, the date and the notes were dropped without a word."""
+    def edit(wb):
+        del wb.defined_names["case_meta"]
+    import_refused(_book(tmp_path, "vertical_axis.toml", edit), "case_meta")
+
+
+def test_machine_yes_on_a_one_axis_book_is_refused(tmp_path):
+    def edit(wb):
+        _meta_cell(wb, "machine").value = "yes"
+    import_refused(_book(tmp_path, "vertical_axis.toml", edit), "machine", "Tables!B")
+
+
+def test_an_error_value_in_a_text_cell_is_refused(tmp_path):
+    from openpyxl.cell.cell import TYPE_ERROR
+
+    def edit(wb):
+        cell = _input_cell(wb, "screw.designation")
+        cell.value = "#N/A"
+        cell.data_type = TYPE_ERROR
+    where = _where(tmp_path, "vertical_axis.toml", "screw.designation")
+    import_refused(_book(tmp_path, "vertical_axis.toml", edit), where)
+
+
+def test_an_unedited_book_reads_back_as_its_case(tmp_path):
+    from leadscrew.cases import load_case
+    from leadscrew.excel.readback import read_case
+    for p in example_cases():
+        case = load_case(p)
+        back = read_case(_book(tmp_path, p.name, lambda wb: None))
+        assert list(back.axes) == list(case.axes), p.name
+        for n, ax in case.axes.items():
+            assert back.axes[n].screw.designation == ax.screw.designation
+            assert back.axes[n].axis.orientation == ax.axis.orientation
+        assert (back.revision, back.date, back.notes, back.machine, back.quantity) == \
+            (case.revision, case.date, case.notes, case.machine, case.quantity)

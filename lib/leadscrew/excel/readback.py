@@ -13,7 +13,7 @@ import zipfile
 from openpyxl import load_workbook
 
 from ..drive import Motor
-from ..errors import InputError
+from ..errors import InputError, Shown
 from ..inputs import Installation, Requirements, Screw
 from ..motion import PHASE_NAMES, Axis, MoveProfile
 from ..schema import field_of as schema_field
@@ -103,6 +103,14 @@ def _sheet(wb, title, why):
     return wb[title]
 
 
+def _axis_prefixes(wb):
+    """The sheet prefix of each axis of the axes list ('' for a one-axis book)."""
+    (sheet, ref), = wb.defined_names["axes_list"].destinations
+    rows = _sheet(wb, sheet, "it holds the list of axes")[ref.replace("$", "")]
+    rows = rows if isinstance(rows, tuple) else ((rows,),)
+    return [r[1].value or "" if len(r) > 1 else "" for r in rows]
+
+
 def _read_axes(wb):
     """``[(title, units name, selection text, objs)]`` of every axis of an open workbook."""
     dn = wb.defined_names["axes_list"]
@@ -139,27 +147,29 @@ def _read_axes(wb):
                 raise InputError(f"{ws.title}!G{row[2].row}", key, "must be an input key of "
                                  "the Inputs sheet (do not edit column G)")
             kind = kinds.get((group, field))
-            raw = row[2].value
+            raw = _cell_value(row[2], where)
             if isinstance(raw, (bool, datetime.date, datetime.time, datetime.timedelta)):
                 raise InputError(where, raw, "must be a number or a text as written at "
                                  "export (TRUE, a date or a time is none of them)")
+            if _blank(raw) and not _optional(group, field):
+                # never the default in place of a blank: the export wrote every required
+                # input's value (a blank orientation of a vertical axis was read as
+                # horizontal, its peak force 318 -> 74 N; issue 18)
+                raise InputError(where, Shown("a blank cell"), "must be given: a required "
+                                 "input cannot be blank (the export wrote its value; type it "
+                                 "back)")
             if (group, field) == ("installation", "axial_load_on_whirl"):
-                text = "" if raw is None else str(raw).strip().lower()
-                if text not in ("", "yes", "no", "true", "false"):
-                    raise InputError(f"{ws.title}!C{row[2].row} ({key})", raw,
-                                     "must be 'yes' or 'no'")
+                text = str(raw).strip().lower()
+                if text not in ("yes", "no", "true", "false"):
+                    raise InputError(where, raw, "must be 'yes' or 'no'")
                 value = text in ("yes", "true")
             elif kind is None:      # text
-                value = None if raw in (None, "") else str(raw)
-            elif raw in (None, ""):
+                value = None if _blank(raw) else str(raw)
+            elif _blank(raw):
                 value = None
             else:
                 if isinstance(raw, str):
-                    try:
-                        raw = float(raw)
-                    except ValueError:
-                        raise InputError(f"{ws.title}!C{row[2].row} ({key})", raw,
-                                         "must be a number") from None
+                    raw = spreadsheet_number(raw, where)
                 # a DN value is kept as typed (it is in mm·rpm in every system, as it was
                 # before 'dn' joined the table of unit kinds); the others are read as the
                 # case loader reads the case file's text
@@ -167,8 +177,8 @@ def _read_axes(wb):
                     us.from_display(snap(float(raw)), kind), group, field, us.name)
             blank.setdefault(field, where)
             if field.startswith("external "):
-                schema_field("axis", "external_force").check(value or 0.0, where)
-                ext[field[len("external "):]] = value or 0.0
+                schema_field("axis", "external_force").check(value, where)
+                ext[field[len("external "):]] = value
             elif value is not None:
                 schema_field(group, field).check(value, where)    # as the case loader does
                 groups[group][field] = value
@@ -198,6 +208,57 @@ def _read_axes(wb):
     return out
 
 
+def _cell_value(cell, where):
+    """The value of an input cell, or an :class:`InputError` for a formula or an error value
+    (a formula's source was read as the designation: issue 18)."""
+    raw = cell.value
+    if cell.data_type == "f" or (raw is not None and not isinstance(
+            raw, (str, int, float, bool, datetime.date, datetime.time, datetime.timedelta))):
+        shown = raw if isinstance(raw, str) else getattr(raw, "text", type(raw).__name__)
+        raise InputError(where, shown, "must be a value, not a formula: an input cell holds "
+                         "what is typed in it (the import reads no formula's result)")
+    if cell.data_type == "e":
+        raise InputError(where, raw, "must be a value, not a spreadsheet error value")
+    return raw
+
+
+def _blank(raw):
+    return raw is None or (isinstance(raw, str) and not raw.strip())
+
+
+def _optional(group, field):
+    """Whether an Inputs row may be left blank: an optional field of the schema (a blank is
+    'no value'); a per-phase external force row may not (the export writes 0)."""
+    if field.startswith("external "):
+        return False
+    return schema_field(group, field).optional
+
+
+#: a number written as text, as a spreadsheet reads one in arithmetic: a sign, digits with at
+#: most one decimal point, an exponent, spaces around; no digit separators ('1_000' is
+#: Python's, '1,000' a locale's), no 'nan', 'inf', hex or unit
+_NUMBER_TEXT = re.compile(r"\s*[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?\s*")
+
+
+def spreadsheet_number(text, where):
+    """The number a text cell holds as a spreadsheet reads it (' 30 ' is 30, '1.5e3' 1500),
+    else an :class:`InputError` naming ``where``: Python's float() took '1_000' as 1000 and
+    'nan' as a number (issue 18).
+
+    >>> spreadsheet_number(" 1.5e3 ", "Inputs!C7")
+    1500.0
+    >>> spreadsheet_number("1_000", "Inputs!C7")
+    Traceback (most recent call last):
+    ...
+    leadscrew.errors.InputError: Inputs!C7: got '1_000', must be a number as a spreadsheet reads it: digits with a decimal point and an exponent ('1000', '0.25', '1.5e3'), no digit separators ('1_000', '1,000'), units or words
+    """
+    if not _NUMBER_TEXT.fullmatch(text):
+        raise InputError(where, text, "must be a number as a spreadsheet reads it: digits "
+                         "with a decimal point and an exponent ('1000', '0.25', '1.5e3'), no "
+                         "digit separators ('1_000', '1,000'), units or words")
+    return float(text)
+
+
 _OUT_MOVING = tuple(p for i, p in enumerate(PHASE_NAMES) if (1, 1, 1, 0, -1, -1, -1, 0)[i] > 0)
 
 
@@ -214,12 +275,47 @@ def _external_force(forces):
 
 
 def _meta_of(wb):
+    """``{label: (value, cell reference)}`` of the case block (name, revision, date, units,
+    quantity, notes, machine); a missing block is an :class:`InputError` (without it the
+    revision, the date and the notes were dropped without a word: issue 18)."""
     if "case_meta" not in wb.defined_names:
-        return {}
+        raise InputError("Tables", Shown("no defined name 'case_meta'"), "must hold the "
+                         "defined name case_meta the export wrote (the case's name, "
+                         "revision, date, quantity, notes and machine); keep the workbook's "
+                         "names, or export the case again")
     (sheet, ref), = wb.defined_names["case_meta"].destinations
-    return {r[0].value: r[1].value
-            for r in _sheet(wb, sheet, "it holds the case's name and revision")[
-                ref.replace("$", "")]}
+    rows = _sheet(wb, sheet, "it holds the case's name and revision")[ref.replace("$", "")]
+    rows = rows if isinstance(rows, tuple) else ((rows,),)
+    meta = {}
+    for r in rows:
+        if len(r) < 2:
+            raise InputError(f"{sheet}!{ref}", Shown("one column"), "must be the case block "
+                             "the export wrote: a label and a value per row")
+        cell = r[1]
+        where = f"{sheet}!{cell.coordinate} (case {r[0].value})"
+        meta[r[0].value] = (_cell_value(cell, where), where)
+    for label in ("name", "quantity", "machine"):
+        if label not in meta:
+            raise InputError(f"{sheet}!{ref} (case_meta)", Shown(f"no row {label!r}"),
+                             "must hold the rows the export wrote: name, revision, date, "
+                             "units, quantity, notes, machine")
+        value, where = meta[label]
+        if _blank(value):
+            raise InputError(where, Shown("a blank cell"), f"must be given: the case's "
+                             f"{label} cannot be blank (the export wrote it)")
+    return meta
+
+
+def _quantity(value, where):
+    """The case quantity of its cell: a whole number >= 1 (2.5 was read as 2: issue 18)."""
+    from ..cases import MAX_QUANTITY
+    x = value
+    if isinstance(value, str):
+        x = spreadsheet_number(value, where)
+    if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x) \
+            or not float(x).is_integer() or not 1 <= x <= MAX_QUANTITY:
+        raise InputError(where, value, f"must be a whole number >= 1 and <= {MAX_QUANTITY:,}")
+    return int(x)
 
 
 def read_case(path):
@@ -250,7 +346,21 @@ def read_case(path):
     meta = _meta_of(wb)
     axes = {}
     units = None
-    for title, unit_name, selection, objs in _read_axes(wb):
+    read = _read_axes(wb)
+    prefixes = [p for p in _axis_prefixes(wb)]
+    machine_text, machine_at = meta["machine"]
+    machine = str(machine_text).strip().lower()
+    if machine not in ("yes", "no"):
+        raise InputError(machine_at, machine_text, "must be 'yes' or 'no'")
+    machine = machine == "yes"
+    if machine != all(prefixes) or (not machine and len(prefixes) != 1):
+        # a machine's axes each have their sheets ('X Inputs'); a one-axis case has one
+        # 'Inputs' sheet ('machine = yes' on a one-axis book made it a machine: issue 18)
+        raise InputError(machine_at, machine_text, "must be 'yes' for a book of named axes "
+                         "(each with its 'X Inputs' sheet) and 'no' for a one-axis book (one "
+                         "'Inputs' sheet): this book has " + (
+                             "named axes" if all(prefixes) else "one unnamed axis"))
+    for title, unit_name, selection, objs in read:
         axis, profile, screw, inst, motor, req = objs
         units = units or unit_name
         sel = Selection()
@@ -263,6 +373,7 @@ def read_case(path):
             values = read_section(str(path), f"{title}.", "selection", raw, required=False)
             sel = build_section(str(path), f"{title}.selection", Selection, values or {}, raw)
         axes[str(title)] = AxisCase(str(title), axis, profile, inst, motor, req, screw, sel)
+    meta = {k: v for k, (v, _) in meta.items()} | {"_at": {k: w for k, (_, w) in meta.items()}}
     if units not in ("metric", "inch"):
         units = meta.get("units") if meta.get("units") in ("metric", "inch") else "metric"
     date = meta.get("date")
@@ -273,14 +384,8 @@ def read_case(path):
             date = datetime.date.fromisoformat(date.strip()) if date.strip() else None
         except ValueError:
             pass                                  # a free-text date stays text
-    quantity = meta.get("quantity", 1)
-    try:
-        quantity = int(quantity) if quantity not in (None, "") else 1
-    except (TypeError, ValueError):
-        raise InputError("Tables: case quantity", quantity, "must be a whole number") from None
-    machine = str(meta.get("machine", "")).lower() == "yes" or len(axes) > 1
-    name = meta.get("name") or wb.properties.title or os.path.splitext(
-        os.path.basename(str(path)))[0]
+    quantity = _quantity(meta["quantity"], meta["_at"]["quantity"])
+    name = meta["name"]
     return Case(name=str(name), axes=axes, revision=str(meta.get("revision") or ""), date=date,
                 units=units, quantity=quantity, notes=str(meta.get("notes") or ""),
                 machine=machine, source=os.path.basename(str(path)), text=_case_text_of(wb))
