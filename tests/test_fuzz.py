@@ -457,6 +457,13 @@ def test_hypothesis_over_case_file_fields_through_the_command_line():
     @example((("machine_xyz.toml", ("quantity",)), 10**400), 0)
     @example((("thk_transfer.toml", ("selection", "friction")), 1e300), 1)
     @example((("vertical_axis.toml", ("screw", "accuracy_grade")), "nan"), 1)
+    # wrong passes (issue 18): each was accepted and loosened or removed a check
+    @example((("vertical_axis.toml", ("motor", "rotor_inertia")), "0 kg*cm^2"), 1)
+    @example((("thk_transfer.toml", ("installation", "speed_span")), "1 mm"), 1)
+    @example((("thk_transfer.toml", ("screw", "ball_center_diameter")), "2 mm"), 1)
+    @example((("thk_transfer.toml", ("screw", "back_efficiency")), 0.95), 1)
+    @example((("thk_transfer.toml", ("screw", "inertia")), "1.476e-6 kg*cm^2"), 1)
+    @example((("teaching.toml", ("motor", "microsteps")), 2.5), 1)
     def run(item, which):
         (name, path), value = item
         outcome = _run_case(name, path, value, export=which == 0)
@@ -616,6 +623,12 @@ def test_hypothesis_over_tampered_workbooks_through_import():
               suppress_health_check=list(HealthCheck))
     @given(st.sampled_from(items), _cell_values)
     @example(("machine_xyz.toml", 137), None)    # a blank rotor inertia: a TypeError before
+    # silent changes (issue 18): each was read as something else without a word
+    @example(("vertical_axis.toml", 1), None)     # a blank orientation: horizontal
+    @example(("vertical_axis.toml", 3), None)     # a blank friction: the default 0
+    @example(("vertical_axis.toml", 0), "1_000")  # Python's float() reads it as 1000
+    @example(("vertical_axis.toml", 20), "=A1*2")  # the formula's source as the designation
+    @example(("teaching.toml", 65), 2.5)          # 2.5 microsteps
     def run(item, value):
         outcome = _run_book(*item, value)
         counts[outcome] += 1
