@@ -629,6 +629,11 @@ def test_hypothesis_over_tampered_workbooks_through_import():
     @example(("vertical_axis.toml", 0), "1_000")  # Python's float() reads it as 1000
     @example(("vertical_axis.toml", 20), "=A1*2")  # the formula's source as the designation
     @example(("teaching.toml", 65), 2.5)          # 2.5 microsteps
+    # and what a spreadsheet reads exactly is still read: a number typed as text, a blank
+    # optional cell ('no value'), a longer screw
+    @example(("vertical_axis.toml", 0), " 30 ")
+    @example(("vertical_axis.toml", 74), None)
+    @example(("vertical_axis.toml", 27), 700)
     def run(item, value):
         outcome = _run_book(*item, value)
         counts[outcome] += 1

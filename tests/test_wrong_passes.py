@@ -275,3 +275,11 @@ def test_an_unedited_book_reads_back_as_its_case(tmp_path):
             assert back.axes[n].axis.orientation == ax.axis.orientation
         assert (back.revision, back.date, back.notes, back.machine, back.quantity) == \
             (case.revision, case.date, case.notes, case.machine, case.quantity)
+
+
+def test_a_required_resolution_needs_the_motor_counts():
+    """Without counts per revolution the resolution check was left out without a word."""
+    text = changed("teaching.toml", "counts_per_rev = 200\nmicrosteps = 8\n", "")
+    refused(text, "motor.counts_per_rev", "resolution")
+    loads_case(changed("teaching.toml", 'resolution = "0.001 in"\n', "")
+               .replace("counts_per_rev = 200\nmicrosteps = 8\n", ""))

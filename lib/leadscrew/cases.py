@@ -58,7 +58,7 @@ from .errors import InputError, Shown
 from .inputs import Installation, Requirements, Screw
 from .motion import PHASE_NAMES, Axis, MoveProfile
 from .schema import SCREW_KINDS
-from .sizing import Design
+from .sizing import Design, check_requirements
 from .supports import SUPPORT_CASES, end_supports
 from .speed import DN_LIMIT
 # the unit parser and the catalogues live in their own modules; a case file's names for them
@@ -455,6 +455,12 @@ def _axis_case(source, prefix, name, tables, units="metric"):
     if tables.get("screw") is not None:
         screw = _screw(source, prefix + "screw", tables["screw"], inst)
     _check_spans(source, prefix, tables, built["profile"], inst, screw, units)
+    try:
+        check_requirements(built.get("motor"), built.get("requirements"))
+    except InputError as e:
+        motor = _origin(tables.get("motor") or {}, "counts_per_rev", prefix + "motor")
+        raise CaseError(source, f"{motor}.counts_per_rev", Shown("nothing"),
+                        e.allowed) from None
     return AxisCase(name, built["axis"], built["profile"], inst, built.get("motor"),
                     built.get("requirements", Requirements()), screw, selection)
 

@@ -89,6 +89,17 @@ def check_spans(stroke, buckling_length, speed_span, nut_length=None, show=None)
                          "stroke between the bearings", "m")
 
 
+def check_requirements(motor, requirements):
+    """Refuse a requirement a check cannot be made for: a required resolution with a motor
+    whose counts per revolution are not given (the resolution check was left out without a
+    word, a wrong pass: issue 18). Without a motor no drive check is made (documented)."""
+    if motor is not None and requirements is not None and \
+            requirements.resolution is not None and motor.counts_per_rev is None:
+        raise InputError("motor.counts_per_rev", None, "must be given when "
+                         "requirements.resolution is: the resolution per count needs the "
+                         "encoder counts (or steps) per revolution")
+
+
 def size_axis(axis, profile, screw, installation, motor=None, requirements=None, name="axis"):
     """Run one axis and one screw through every check of the article and the duty cycle.
 
@@ -123,6 +134,7 @@ def size_axis(axis, profile, screw, installation, motor=None, requirements=None,
                installation.speed_span)
     check_spans(profile.stroke, installation.buckling_length, installation.speed_span,
                 screw.nut_length)
+    check_requirements(motor, req)
     design = Design(axis, profile, screw, installation, motor, req)
     evaluation = Report(design, phases(axis, profile, screw.lead), declared_check)
     declare(evaluation)
