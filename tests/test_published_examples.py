@@ -123,7 +123,9 @@ def test_yaskawa_sigma_v_selection():
     profile = MoveProfile(0.275, 15 / 60, ramp_time=0.1)
     assert profile.move_time == pytest.approx(1.2)
     Js = screw_inertia(0.02, 1.0, 7.87e3)
-    motor = Motor(0.0, coupling_inertia=0.40e-4, gear_ratio=2)
+    # the rotor is what the example goes on to choose: it enters none of the load-side
+    # numbers checked here (a rotor inertia of 0 is refused: it is no motor)
+    motor = Motor(1e-5, coupling_inertia=0.40e-4, gear_ratio=2)
     d = drive_torques(phases(axis, profile), axis, 0.01, 0.9, motor, screw_inertia=Js)
     TL = d.torque[1]                                   # constant-speed phase
     assert TL == pytest.approx(0.43, abs=0.005)

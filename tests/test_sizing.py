@@ -81,7 +81,8 @@ def test_thk_equivalent_load_methods(thk):
 
 def test_report_names_the_governing_check(thk):
     axis, profile, screw, inst, motor, req = thk
-    tight = Motor(1e-3, rated_torque=1.0, peak_torque=9.0, max_speed=3000 * rpm)
+    tight = Motor(1e-3, rated_torque=1.0, peak_torque=9.0, max_speed=3000 * rpm,
+                  counts_per_rev=2000)          # the resolution required needs the counts
     r = size_axis(axis, profile, screw, inst, tight, req)
     assert r.governing.key == "rms_torque"
     assert not r.passed
