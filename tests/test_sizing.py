@@ -81,7 +81,8 @@ def test_thk_equivalent_load_methods(thk):
 
 def test_report_names_the_governing_check(thk):
     axis, profile, screw, inst, motor, req = thk
-    tight = Motor(1e-3, rated_torque=1.0, peak_torque=9.0, max_speed=3000 * rpm)
+    tight = Motor(1e-3, rated_torque=1.0, peak_torque=9.0, max_speed=3000 * rpm,
+                  counts_per_rev=2000)          # the resolution required needs the counts
     r = size_axis(axis, profile, screw, inst, tight, req)
     assert r.governing.key == "rms_torque"
     assert not r.passed
@@ -185,7 +186,10 @@ def _letter_case(screw_length=None, **inst_kw):
     from leadscrew.data import data_dir
     ax = load_case(data_dir() / "cases" / "thk_transfer.toml").axis()
     inst = replace(ax.installation, **inst_kw) if inst_kw else ax.installation
-    screw = replace(ax.screw, length=screw_length) if screw_length else ax.screw
+    # a longer shaft has its inertia per length (THK's 1.23e-3 kg·cm²/mm), not the 1.2 m one's
+    screw = replace(ax.screw, length=screw_length,
+                    inertia=ax.screw.inertia * screw_length / ax.screw.length) \
+        if screw_length else ax.screw
     return ax, size_axis(ax.axis, ax.profile, screw, inst, ax.motor, ax.requirements)
 
 
