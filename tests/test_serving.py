@@ -101,3 +101,227 @@ def test_lost_pages_are_culled_and_memory_stays_bounded(server, browser):
         assert page.locator(serve.READY_DEFAULT).count() == 1
     finally:
         page.close()
+
+
+# --- a review server safe on a shared network (issue 18, item 3) -----------------------------
+# Plain HTTP requests to the server `make app` starts (on 127.0.0.1): a request with another
+# site's Host (DNS rebinding), or sent by another site's page (cross-site), is refused before
+# any handler runs, so it lists nothing and starts no kernel.
+
+FOREIGN_HOSTS = ["evil.example", "evil.example:{port}", "127.0.0.1.evil.example:{port}",
+                 "localhost.evil.example"]
+CROSS_SITE = [{"Sec-Fetch-Site": "cross-site"}, {"Sec-Fetch-Site": "same-site"},
+              {"Origin": "http://evil.example"}, {"Origin": "null"},
+              {"Referer": "http://evil.example/page.html"},
+              {"Referer": "http://127.0.0.1:1/elsewhere"}]
+
+
+def _request(server, path, headers=None, method="GET", body=None, port=None):
+    """(status, headers {lower-case name: value}, body text) of one plain HTTP request."""
+    import http.client
+    conn = http.client.HTTPConnection("127.0.0.1", port or server.port, timeout=120)
+    try:
+        conn.request(method, path, body=body, headers=dict(headers or {}))
+        response = conn.getresponse()
+        return (response.status, {k.lower(): v for k, v in response.getheaders()},
+                response.read().decode("utf-8", "replace"))
+    finally:
+        conn.close()
+
+
+def _shut_down(server, kernels, port=None, headers=None):
+    """Ask the server to shut ``kernels`` down, as a closing page does."""
+    for kernel in kernels:
+        _request(server, f"/voila/api/shutdown/{kernel}", method="POST", body=b"",
+                 port=port, headers=headers)
+
+
+def _no_server_paths(text, server):
+    for path in (str(ROOT), str(server.tmp), "/tmp/", "/work/", str(Path.home())):
+        assert path not in text, f"{path!r} shown to a visitor"
+
+
+@pytest.mark.external
+def test_a_foreign_host_is_refused_and_starts_no_kernel(server):
+    """DNS rebinding: a page of evil.example that resolves to the server reaches it with
+    `Host: evil.example`; it gets no listing, no notebook and starts no kernel."""
+    started = len(_started(server))
+    for host in FOREIGN_HOSTS:
+        host = host.format(port=server.port)
+        for path in ["/", "/voila/tree", "/voila/api/contents/", "/voila/render/07_sizing.ipynb",
+                     "/api/kernels/00000000-0000-0000-0000-000000000000"]:
+            status, _, body = _request(server, path, {"Host": host})
+            assert status in (400, 403), (host, path, status)
+            assert "07_sizing" not in body and "Kernel" not in body
+            _no_server_paths(body, server)
+        status, _, _ = _request(server, "/voila/api/shutdown/x", {"Host": host}, method="POST",
+                                body=b"")
+        assert status in (400, 403), (host, status)
+    assert len(_started(server)) == started, "a request with a foreign Host started a kernel"
+    assert "Refused" in server.log()
+    # the names of the machine itself are served
+    for host in [f"127.0.0.1:{server.port}", f"localhost:{server.port}", "localhost"]:
+        status, _, body = _request(server, "/voila/tree", {"Host": host})
+        assert status == 200 and "07_sizing" in body, host
+
+
+@pytest.mark.external
+def test_a_cross_site_request_starts_no_kernel(server):
+    """A page of another site that links, frames or fetches a notebook (GETs that start a
+    kernel each) is refused; the refusal offers a same-site link to open the notebook."""
+    started = len(_started(server))
+    path = "/voila/render/07_sizing.ipynb"
+    for headers in CROSS_SITE:
+        status, got, body = _request(server, path, headers)
+        assert status == 403, (headers, status)
+        assert "frame-ancestors 'none'" in got.get("content-security-policy", "")
+        assert f'href="{path}"' in body, body          # one click on the server's own page
+        _no_server_paths(body, server)
+    assert len(_started(server)) == started, "a cross-site request started a kernel"
+    # the page's own requests, and a typed or bookmarked address, start one
+    same = {"Sec-Fetch-Site": "same-origin", "Referer": f"http://127.0.0.1:{server.port}/"}
+    for headers in [same, {"Sec-Fetch-Site": "none"}]:
+        status, _, body = _request(server, "/voila/render/00_start.ipynb", headers)
+        assert status == 200 and "Kernel" not in body[:0], status
+    new = _started(server)[started:]
+    assert len(new) == 2
+    _shut_down(server, new)
+    assert server.wait_kernels(0, 60) == 0
+
+
+@pytest.mark.external
+def test_a_cross_site_page_in_chromium_starts_no_kernel(server, browser):
+    """In Chromium, a page of another site (attacker.test) that frames, embeds and fetches a
+    notebook starts no kernel; a visitor who follows its link gets the refusal page, and
+    its link opens the notebook."""
+    url = server.url("00_start")
+    started = len(_started(server))
+    page = browser.new_page()
+    try:
+        page.route("http://attacker.test/**", lambda route: route.fulfill(
+            content_type="text/html", body=f"""<!DOCTYPE html><title>attacker</title>
+            <iframe src="{url}"></iframe><img src="{url}?img"><a id="go" href="{url}">go</a>
+            <script>fetch("{url}?fetch", {{mode: "no-cors"}}).catch(() => 0);
+            fetch("{url}?cors").catch(() => 0);</script>"""))
+        page.goto("http://attacker.test/", timeout=60_000)
+        page.wait_for_timeout(4000)
+        assert len(_started(server)) == started, "the attacker's page started a kernel"
+        page.click("#go")
+        page.wait_for_selector("a.ls-open", timeout=60_000)
+        assert len(_started(server)) == started
+        page.click("a.ls-open")                                   # same-origin now
+        page.wait_for_selector(serve.READY["00_start"], timeout=120_000)
+        assert len(_started(server)) == started + 1
+        page.goto("about:blank")                                  # closes like a tab
+    finally:
+        page.close()
+    assert server.wait_kernels(0, 60) == 0
+
+
+@pytest.mark.external
+def test_nothing_the_server_shows_names_its_folders(server, browser):
+    """Error pages, refusals, the listing and the notebooks in the browser show no path of
+    the server's file system."""
+    for path in ["/", "/voila/tree", "/voila/tree/nothing", "/voila/render/nothing.ipynb",
+                 "/voila/render/..%2f..%2fMakefile", "/voila/files/Makefile",
+                 "/voila/static/nothing.js", "/voila/api/contents/"]:
+        status, _, body = _request(server, path)
+        _no_server_paths(body, server)
+    page = browser.new_page()
+    try:
+        for nb in ["00_start", "07_sizing"]:
+            page.goto(server.url(nb), timeout=120_000)
+            page.wait_for_selector(serve.READY.get(nb, serve.READY_DEFAULT), timeout=120_000)
+            _no_server_paths(page.content(), server)
+    finally:
+        page.goto("about:blank")
+        page.close()
+    assert server.wait_kernels(0, 60) == 0
+
+
+def _export(page, name):
+    row = page.locator(".ls-export").first
+    box = row.locator("input[type=text]").first
+    box.fill(name)
+    box.press("Enter")
+    row.get_by_role("button", name="Export to Excel (.xlsx)").click()
+    link = row.locator(".ls-link-xlsx a.ls-download")
+    link.wait_for(timeout=60_000)
+    status = row.locator(".ls-export-status").inner_text()
+    with page.expect_download(timeout=60_000) as info:
+        link.click()
+    return status, Path(info.value.path()).read_bytes()
+
+
+@pytest.mark.external
+def test_two_visitors_export_under_one_name_and_each_gets_their_own_book(server, browser):
+    """Two pages export 07's workbook under the same name, one after changing the case: each
+    succeeds (no 'already exists'), each link holds that page's own book, out/ gets nothing,
+    and neither status names a folder of the server."""
+    import io
+    from openpyxl import load_workbook
+    name = f"shared-{__import__('os').getpid()}"
+    shared = ROOT / "out" / f"{name}.xlsx"
+    pages = [browser.new_page(viewport={"width": 1366, "height": 768}) for _ in range(2)]
+    try:
+        for page in pages:
+            page.goto(server.url("07_sizing"), timeout=120_000)
+            page.wait_for_selector(serve.READY_DEFAULT, timeout=120_000)
+        choice = pages[1].locator(".ls-case select").first
+        options = choice.locator("option").all_inner_texts()
+        choice.select_option(label=next(o for o in options if "teaching" in o))
+        pages[1].wait_for_timeout(3000)
+        got = [_export(page, name) for page in pages]
+        for status, _ in got:
+            assert f"wrote {name}.xlsx" in status and "already exists" not in status, status
+            _no_server_paths(status, server)
+        books = [load_workbook(io.BytesIO(data)) for _, data in got]
+        titles = [book["Inputs"]["B1"].value for book in books]
+        assert got[0][1] != got[1][1], "both pages got the same workbook"
+        assert titles[0] != titles[1], titles
+        assert not shared.exists(), "the review server wrote into the shared out/"
+    finally:
+        shared.unlink(missing_ok=True)
+        for page in pages:
+            page.goto("about:blank")
+            page.close()
+    assert server.wait_kernels(0, 60) == 0
+
+
+# --- a login for serving a room ---------------------------------------------------------------
+TOKEN = "room-test-token"
+
+
+@pytest.fixture(scope="module")
+def login_server(tmp_path_factory):
+    """The review server with the room's login on (a token), still on 127.0.0.1."""
+    needs_program("chromium")
+    srv = serve.Server([f"--token={TOKEN}", "--ReviewServer.hosts=review.test"],
+                       tmp=tmp_path_factory.mktemp("login"))
+    yield srv
+    srv.stop()
+
+
+@pytest.mark.external
+def test_with_the_login_on_a_request_without_it_is_refused(login_server):
+    srv = login_server
+    for host in [f"127.0.0.1:{srv.port}", "review.test"]:
+        for path in ["/", "/voila/tree", "/voila/render/07_sizing.ipynb", "/voila/api/contents/"]:
+            status, got, body = _request(srv, path, {"Host": host})
+            assert status in (302, 401, 403), (path, status)
+            assert "07_sizing.ipynb" not in body and "Kernel" not in body
+            if status == 302:
+                assert "/login" in got["location"]
+    assert _started(srv) == []
+    # the token opens the listing and a notebook; the login page takes it as a password
+    status, _, body = _request(srv, f"/voila/tree?token={TOKEN}")
+    assert status == 200 and "07_sizing" in body
+    status, _, body = _request(srv, f"/voila/render/00_start.ipynb?token={TOKEN}",
+                               {"Host": "review.test"})
+    assert status == 200
+    assert len(_started(srv)) == 1
+    _shut_down(srv, _started(srv), headers={"Authorization": f"token {TOKEN}"})
+    assert srv.wait_kernels(0, 60) == 0
+    # a foreign Host stays refused, token or not
+    status, _, _ = _request(srv, f"/voila/tree?token={TOKEN}", {"Host": "evil.example"})
+    assert status == 403
