@@ -18,10 +18,13 @@ $(STAMP): requirements.txt pyproject.toml
 lab: $(STAMP)
 	$(BIN)/jupyter lab --notebook-dir=. notebooks/00_start.ipynb $(if $(filter 0,$(shell id -u)),--allow-root,)
 
-# Voila reads voila.json from this folder: a closed tab shuts its kernel down, a lost page's
-# kernel is culled after 5 idle minutes (README "Serving a class"; benchmarks/serve.py measures).
+# Review mode: Voila behind tools/review_server.py (a Host allow-list, no request of another
+# site, a folder per page for the exports); Voila reads voila.json from this folder: a closed
+# tab shuts its kernel down, a lost page's kernel is culled after 5 idle minutes (README
+# "Serving a class"; benchmarks/serve.py measures). make app ROOM=1 serves a classroom network
+# with a login: every address, the machine's names, a token (JUPYTER_TOKEN, or one printed).
 app: $(STAMP)
-	$(BIN)/voila --no-browser --port=8866 --Voila.ip=127.0.0.1 notebooks/
+	$(BIN)/python tools/review_server.py --no-browser --port=8866 --Voila.ip=127.0.0.1 notebooks/ $(if $(ROOM),--room)
 
 # Tests keep Jupyter, IPython and matplotlib configuration in a throw-away folder.
 # make test leaves out the tests that run a system program (mark `external`) and runs on every

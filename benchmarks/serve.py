@@ -57,13 +57,32 @@ def _screenshot():
     return module
 
 
+def _without_make_calls(text):
+    """``text`` without its make expressions (``$(if $(ROOM),--room)``: what make app adds
+    only when asked)."""
+    out, depth, i = [], 0, 0
+    while i < len(text):
+        if text.startswith("$(", i):
+            depth, i = depth + 1, i + 2
+        elif depth and text[i] == "(":
+            depth, i = depth + 1, i + 1
+        elif depth and text[i] == ")":
+            depth, i = depth - 1, i + 1
+        else:
+            if not depth:
+                out.append(text[i])
+            i += 1
+    return "".join(out)
+
+
 def app_command(port, bindir=None):
-    """The Makefile's ``app`` recipe as an argument list, on ``port`` instead of 8866."""
+    """The Makefile's ``app`` recipe as an argument list, on ``port`` instead of 8866 (make
+    expressions, such as the room option, left out)."""
     bindir = Path(bindir or Path(sys.executable).parent)
     lines = (ROOT / "Makefile").read_text().splitlines()
     start = next(i for i, line in enumerate(lines) if line.startswith("app:"))
     recipe = next(line for line in lines[start + 1:] if line.startswith("\t"))
-    args = shlex.split(recipe.strip().replace("$(BIN)", str(bindir)))
+    args = shlex.split(_without_make_calls(recipe.strip().replace("$(BIN)", str(bindir))))
     if not any(a.startswith("--port=") for a in args):
         raise RuntimeError(f"no --port= in the Makefile's app recipe: {recipe!r}")
     return [f"--port={port}" if a.startswith("--port=") else a for a in args]

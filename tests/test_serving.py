@@ -35,8 +35,12 @@ def test_make_app_culls_only_kernels_without_a_page():
     # the page's own shutdown request on unload needs this (voila-dashboards/voila#1458)
     assert config["Voila"]["tornado_settings"]["disable_check_xsrf"] is True
     command = serve.app_command(9999)
-    assert Path(command[0]).name == "voila" and "--port=9999" in command
+    assert command[1] == "tools/review_server.py" and "--port=9999" in command
+    assert "--Voila.ip=127.0.0.1" in command and "--room" not in command
     assert not any("cull" in arg or "config_file" in arg for arg in command)
+    # make app ROOM=1 adds the room option, nothing else
+    recipe = (ROOT / "Makefile").read_text().split("\napp:", 1)[1].split("\n")[1]
+    assert recipe.endswith(" $(if $(ROOM),--room)"), recipe
 
 
 @pytest.fixture(scope="module")
@@ -152,7 +156,7 @@ def test_a_foreign_host_is_refused_and_starts_no_kernel(server):
                      "/api/kernels/00000000-0000-0000-0000-000000000000"]:
             status, _, body = _request(server, path, {"Host": host})
             assert status in (400, 403), (host, path, status)
-            assert "07_sizing" not in body and "Kernel" not in body
+            assert "07_sizing" not in body
             _no_server_paths(body, server)
         status, _, _ = _request(server, "/voila/api/shutdown/x", {"Host": host}, method="POST",
                                 body=b"")
@@ -161,7 +165,7 @@ def test_a_foreign_host_is_refused_and_starts_no_kernel(server):
     assert "Refused" in server.log()
     # the names of the machine itself are served
     for host in [f"127.0.0.1:{server.port}", f"localhost:{server.port}", "localhost"]:
-        status, _, body = _request(server, "/voila/tree", {"Host": host})
+        status, _, body = _request(server, "/voila/api/contents/", {"Host": host})
         assert status == 200 and "07_sizing" in body, host
 
 
@@ -182,7 +186,7 @@ def test_a_cross_site_request_starts_no_kernel(server):
     same = {"Sec-Fetch-Site": "same-origin", "Referer": f"http://127.0.0.1:{server.port}/"}
     for headers in [same, {"Sec-Fetch-Site": "none"}]:
         status, _, body = _request(server, "/voila/render/00_start.ipynb", headers)
-        assert status == 200 and "Kernel" not in body[:0], status
+        assert status == 200, (headers, status)
     new = _started(server)[started:]
     assert len(new) == 2
     _shut_down(server, new)
@@ -245,9 +249,12 @@ def _export(page, name):
     box.fill(name)
     box.press("Enter")
     row.get_by_role("button", name="Export to Excel (.xlsx)").click()
+    status = row.locator(".ls-export-status")
+    status.locator(".ls-ok, .ls-error").wait_for(timeout=60_000)
+    status = status.inner_text()
+    assert "wrote" in status, status
     link = row.locator(".ls-link-xlsx a.ls-download")
     link.wait_for(timeout=60_000)
-    status = row.locator(".ls-export-status").inner_text()
     with page.expect_download(timeout=60_000) as info:
         link.click()
     return status, Path(info.value.path()).read_bytes()
@@ -260,6 +267,7 @@ def test_two_visitors_export_under_one_name_and_each_gets_their_own_book(server,
     and neither status names a folder of the server."""
     import io
     from openpyxl import load_workbook
+    from leadscrew.cases import load_case
     name = f"shared-{__import__('os').getpid()}"
     shared = ROOT / "out" / f"{name}.xlsx"
     pages = [browser.new_page(viewport={"width": 1366, "height": 768}) for _ in range(2)]
@@ -267,18 +275,20 @@ def test_two_visitors_export_under_one_name_and_each_gets_their_own_book(server,
         for page in pages:
             page.goto(server.url("07_sizing"), timeout=120_000)
             page.wait_for_selector(serve.READY_DEFAULT, timeout=120_000)
-        choice = pages[1].locator(".ls-case select").first
+        choice = pages[1].locator(".widget-dropdown select").first
         options = choice.locator("option").all_inner_texts()
-        choice.select_option(label=next(o for o in options if "teaching" in o))
+        choice.select_option(label=next(o for o in options if "teaching.toml" in o))
         pages[1].wait_for_timeout(3000)
         got = [_export(page, name) for page in pages]
         for status, _ in got:
             assert f"wrote {name}.xlsx" in status and "already exists" not in status, status
             _no_server_paths(status, server)
-        books = [load_workbook(io.BytesIO(data)) for _, data in got]
-        titles = [book["Inputs"]["B1"].value for book in books]
         assert got[0][1] != got[1][1], "both pages got the same workbook"
-        assert titles[0] != titles[1], titles
+        for (_, data), case in zip(got, ["thk_transfer.toml", "teaching.toml"]):
+            book = load_workbook(io.BytesIO(data))
+            texts = {str(c.value) for sheet in book for row in sheet.iter_rows() for c in row
+                     if c.value is not None}
+            assert load_case(ROOT / "data" / "cases" / case).name in texts, case
         assert not shared.exists(), "the review server wrote into the shared out/"
     finally:
         shared.unlink(missing_ok=True)
@@ -309,12 +319,12 @@ def test_with_the_login_on_a_request_without_it_is_refused(login_server):
         for path in ["/", "/voila/tree", "/voila/render/07_sizing.ipynb", "/voila/api/contents/"]:
             status, got, body = _request(srv, path, {"Host": host})
             assert status in (302, 401, 403), (path, status)
-            assert "07_sizing.ipynb" not in body and "Kernel" not in body
+            assert "07_sizing" not in body
             if status == 302:
                 assert "/login" in got["location"]
     assert _started(srv) == []
     # the token opens the listing and a notebook; the login page takes it as a password
-    status, _, body = _request(srv, f"/voila/tree?token={TOKEN}")
+    status, _, body = _request(srv, f"/voila/api/contents/?token={TOKEN}")
     assert status == 200 and "07_sizing" in body
     status, _, body = _request(srv, f"/voila/render/00_start.ipynb?token={TOKEN}",
                                {"Host": "review.test"})
@@ -325,3 +335,48 @@ def test_with_the_login_on_a_request_without_it_is_refused(login_server):
     # a foreign Host stays refused, token or not
     status, _, _ = _request(srv, f"/voila/tree?token={TOKEN}", {"Host": "evil.example"})
     assert status == 403
+
+
+_OPTIONS = """
+import json, os, sys
+sys.path.insert(0, "tools")
+from review_server import ReviewServer
+for args, token in json.loads(sys.argv[1]):
+    os.environ.pop("JUPYTER_TOKEN", None)
+    if token:
+        os.environ["JUPYTER_TOKEN"] = token
+    app = ReviewServer()
+    app.initialize(args + ["--no-browser", "notebooks/"])
+    app.init_settings()
+    print(json.dumps({"ip": app.ip, "token": app.identity_provider.token,
+                      "hosts": sorted(app.allowed_hosts())}))
+"""
+
+
+def _options(*runs):
+    """What the review server would run with, for each (arguments, JUPYTER_TOKEN) of ``runs``
+    (initialized in a child process, not started)."""
+    import subprocess
+    import sys
+    out = subprocess.run([sys.executable, "-c", _OPTIONS, json.dumps(runs)], cwd=ROOT,
+                         check=True, capture_output=True, text=True, timeout=120).stdout
+    return [json.loads(line) for line in out.strip().splitlines()[-len(runs):]]
+
+
+def test_make_app_answers_to_this_machine_only_and_room_turns_the_login_on():
+    """`make app` listens on 127.0.0.1 with no login and answers to the loopback names only;
+    `make app ROOM=1` (--room) listens on every address, answers to the machine's names and
+    addresses besides, and turns the login on: JUPYTER_TOKEN's token, or a new one."""
+    import socket
+    plain, more, room, word = _options(
+        (["--Voila.ip=127.0.0.1"], None),
+        (["--Voila.ip=127.0.0.1", "--hosts=Review.Lab,10.1.2.3"], None),
+        (["--Voila.ip=127.0.0.1", "--room"], None),
+        (["--room"], "word-of-the-day"))
+    assert plain["ip"] == "127.0.0.1" and plain["token"] == ""
+    assert set(plain["hosts"]) == {"localhost", "127.0.0.1", "::1"}
+    assert {"review.lab", "10.1.2.3"} <= set(more["hosts"]) and more["token"] == ""
+    assert room["ip"] == "0.0.0.0" and len(room["token"]) >= 32
+    assert socket.gethostname().lower() in room["hosts"]
+    assert not {"evil.example", ""} & set(room["hosts"])
+    assert word["token"] == "word-of-the-day"

@@ -70,6 +70,28 @@ def link_bytes(link_html):
 
 XLSX_MIME = "application/vnd.openxmlformats-officedocument.spreadsheetml.sheet"
 
+#: set by the review server (``tools/review_server.py``, what ``make app`` runs) for the
+#: kernels it starts: a folder of the server's own. Under it each kernel (each page, each
+#: visitor) exports into a fresh folder of its own instead of the shared ``out/``.
+REVIEW_ENV = "LEADSCREW_REVIEW"
+_PAGE_FOLDER = []
+
+
+def review_folder():
+    """This kernel's own export folder when the review server started it (made on the first
+    call, under the server's folder, removed when the kernel exits), else None."""
+    base = os.environ.get(REVIEW_ENV)
+    if not base:
+        return None
+    if not _PAGE_FOLDER:
+        import atexit
+        import shutil
+        import tempfile
+        folder = tempfile.mkdtemp(prefix="page-", dir=base if os.path.isdir(base) else None)
+        atexit.register(shutil.rmtree, folder, True)
+        _PAGE_FOLDER.append(Path(folder))
+    return _PAGE_FOLDER[0]
+
 
 class Setting:
     """A value set from Python only (a test, a script): it has no widget, so nothing on the
@@ -93,8 +115,9 @@ class ExportControl:
     :func:`leadscrew.excel.export_axes` from the view's current inputs; ``case`` one that
     returns the :class:`~leadscrew.cases.Case` of the current inputs; ``report`` one that
     takes the notes typed and returns the review report's HTML text. A workbook is written
-    only into ``folder`` (the repository's ``out/``; a :class:`Setting` that Python code
-    may point elsewhere, and the page cannot: there is no folder box), under the file name
+    only into ``folder`` (the repository's ``out/``, or under the review server a folder of
+    this page's own, :func:`review_folder`; a :class:`Setting` that Python code may point
+    elsewhere, and the page cannot: there is no folder box), under the file name
     typed, made safe by :func:`safe_filename`; ``export_axes`` writes a temporary file and
     renames it, so nothing half-written is left. An existing file is replaced only with
     'overwrite' ticked. After each export ``workbook_link`` offers the bytes written as a
@@ -108,8 +131,11 @@ class ExportControl:
     """
 
     def __init__(self, spec, filename, folder=None, case=None, report=None, watch=None):
-        if folder is None:     # the repository's out/, as `make sheet` uses
-            folder = data_dir().parent / "out"
+        own = review_folder() if folder is None else None
+        #: whether the workbooks go into this page's own folder (under the review server)
+        self.private = own is not None
+        if folder is None:     # the page's own folder in review mode, else out/ (make sheet)
+            folder = own or data_dir().parent / "out"
         self.spec, self.case, self.report = spec, case, report
         self.folder = Setting(Path(folder))
         self.path = None
@@ -226,9 +252,11 @@ class ExportControl:
         typed = self.filename.value.strip()
         renamed = (f" (the name typed, <code>{html.escape(typed)}</code>, made safe)"
                    if typed != self.path.name else "")
+        where = ("for this page only (no other visitor sees it)" if self.private else
+                 "into the workbook's output folder")
         self.status.value = message_html(
-            f"wrote <code>{html.escape(self.path.name)}</code>{renamed} into the workbook's "
-            "output folder; download it with the link below", ok=True)
+            f"wrote <code>{html.escape(self.path.name)}</code>{renamed} {where}; download it "
+            "with the link below", ok=True)
         self._offer(self.workbook_link, data, self.path.name, XLSX_MIME, "exported")
         return self.path
 
