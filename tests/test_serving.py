@@ -296,6 +296,37 @@ def test_two_visitors_export_under_one_name_and_each_gets_their_own_book(server,
             page.goto("about:blank")
             page.close()
     assert server.wait_kernels(0, 60) == 0
+    # the pages' folders went with their kernels
+    base = Path(re.search(r"folder per page under (\S+)", server.log()).group(1))
+    assert base.is_dir() and list(base.iterdir()) == []
+
+
+def test_review_mode_exports_into_a_folder_of_the_page_and_make_lab_into_out(
+        tmp_path, monkeypatch):
+    """The kernels of the review server (LEADSCREW_REVIEW set) export into a folder of their
+    own under the server's folder, and say so without naming it; elsewhere (make lab) the
+    export goes to out/."""
+    from leadscrew.cases import load_case
+    from leadscrew.views import downloads
+    case = load_case(ROOT / "data" / "cases" / "thk_transfer.toml")
+    ax = case.axis()
+    spec = lambda: ({"main": (ax.axis, ax.profile, ax.screw, ax.installation,  # noqa: E731
+                              ax.motor, ax.requirements)}, {"name": case.name}, None)
+    monkeypatch.delenv(downloads.REVIEW_ENV, raising=False)
+    monkeypatch.setattr(downloads, "_PAGE_FOLDER", [])
+    assert downloads.ExportControl(spec, "b").folder.value == ROOT / "out"
+    monkeypatch.setenv(downloads.REVIEW_ENV, str(tmp_path))
+    control = downloads.ExportControl(spec, "book")
+    folder = control.folder.value
+    assert folder.parent == tmp_path and folder.name.startswith("page-")
+    assert control.private
+    written = control.export()
+    assert written == folder / "book.xlsx" and written.is_file()
+    assert not (ROOT / "out" / "book.xlsx").exists() or \
+        (ROOT / "out" / "book.xlsx").read_bytes() != written.read_bytes()
+    assert "for this page only" in control.status.value
+    _no_server_paths(control.status.value, type("S", (), {"tmp": tmp_path})())
+    assert downloads.ExportControl(spec, "c").folder.value == folder    # one per kernel
 
 
 # --- a login for serving a room ---------------------------------------------------------------
@@ -332,6 +363,20 @@ def test_with_the_login_on_a_request_without_it_is_refused(login_server):
     assert len(_started(srv)) == 1
     _shut_down(srv, _started(srv), headers={"Authorization": f"token {TOKEN}"})
     assert srv.wait_kernels(0, 60) == 0
+    # the login page takes the token as its password and the browser keeps a cookie;
+    # another site's page cannot log in
+    import urllib.parse
+    form = urllib.parse.urlencode({"password": TOKEN}).encode()
+    own = {"Content-Type": "application/x-www-form-urlencoded",
+           "Origin": f"http://127.0.0.1:{srv.port}"}
+    status, got, _ = _request(srv, "/login", own, method="POST", body=form)
+    assert status == 302 and "set-cookie" in got, status
+    cookie = got["set-cookie"].split(";", 1)[0]
+    status, _, body = _request(srv, "/voila/api/contents/", {"Cookie": cookie})
+    assert status == 200 and "07_sizing" in body
+    status, got, _ = _request(srv, "/login", {**own, "Origin": "http://evil.example"},
+                              method="POST", body=form)
+    assert status == 403 and "set-cookie" not in got
     # a foreign Host stays refused, token or not
     status, _, _ = _request(srv, f"/voila/tree?token={TOKEN}", {"Host": "evil.example"})
     assert status == 403
