@@ -5,9 +5,10 @@
     .venv/bin/python benchmarks/serve.py --loads 8 --close lost -- \\
         --MappingKernelManager.cull_idle_timeout=20 --MappingKernelManager.cull_interval=5
 
-Starts Voilà with the command of the Makefile's ``app`` target (read from the Makefile, so the
-two cannot drift; only the port changes; Voilà reads ``voila.json`` from the repository root as
-under ``make app``) and throw-away JUPYTER_*, IPYTHONDIR and MPLCONFIGDIR folders. Headless
+Starts the review server (``tools/review_server.py``: Voilà with a Host allow-list, no
+request of another site, a folder per page for the exports) with the command of the Makefile's
+``app`` target (read from the Makefile, so the two cannot drift; only the port changes; Voilà
+reads ``voila.json`` from the repository root as under ``make app``) and throw-away JUPYTER_*, IPYTHONDIR and MPLCONFIGDIR folders. Headless
 Chromium then opens the notebooks one after the other, each until its results table (or its
 text, for ``00_start``) shows, and closes it:
 

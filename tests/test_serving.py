@@ -425,3 +425,14 @@ def test_make_app_answers_to_this_machine_only_and_room_turns_the_login_on():
     assert socket.gethostname().lower() in room["hosts"]
     assert not {"evil.example", ""} & set(room["hosts"])
     assert word["token"] == "word-of-the-day"
+
+
+@pytest.mark.external
+def test_the_refusal_links_only_to_this_server(server):
+    """The refusal's link is a path of this server, whatever the request's target."""
+    for target in ["//evil.example/x", "/\\evil.example/x", "/voila/render/a.ipynb?'\"><b>"]:
+        status, _, body = _request(server, target, {"Sec-Fetch-Site": "cross-site"})
+        assert status == 403
+        href = re.search(r'class="ls-open" href="([^"]*)"', body).group(1)
+        assert href.startswith("/") and not href.startswith(("//", "/\\")), href
+        assert "<b>" not in body

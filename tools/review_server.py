@@ -160,7 +160,9 @@ class RefusedHandler(tornado.web.RequestHandler):
                    "stop a notebook here.")
             if self.request.method in ("GET", "HEAD") and not self.request.headers.get(
                     "Upgrade"):
-                uri = html.escape(self.request.uri, quote=True)
+                # a path of this server (never '//other.site/...', which a browser would
+                # read as another host)
+                uri = html.escape("/" + self.request.uri.lstrip("/\\"), quote=True)
                 link = (f'<p><a class="ls-open" href="{uri}">Open the page here</a> (it '
                         "starts the notebook for you).</p>")
         self.finish(PAGE.format(what=what, why=why, link=link))
