@@ -5,7 +5,13 @@ root, where ``make app`` runs it) a tab that is closed asks the server to shut i
 and the kernel of a page that vanished without saying so (crashed tab, sleeping laptop) is
 culled once it has been idle and unconnected for ``cull_idle_timeout``; the kernel of an open
 page is never culled. The server is started by ``benchmarks/serve.py`` exactly as ``make app``
-starts it, with a short cull timeout given on the command line.
+starts it (``tools/review_server.py``), with a short cull timeout given on the command line.
+
+It is safe on a shared network: it answers only to its own names (a DNS-rebinding page's
+``Host`` is refused), refuses requests sent by another site's page (no kernel started, none
+shut down), exports each page's workbooks into a folder of its own, shows no folder of the
+server, and with the room's login on refuses whoever lacks the token; each is tested with
+plain HTTP requests or Chromium against a server on 127.0.0.1.
 
 The browser tests need Chromium (``apt-get install -y chromium``); skipped where it is missing,
 failed under CI.
