@@ -6,11 +6,14 @@ counts of each outcome are printed.
 """
 
 import collections
+import dataclasses
 import itertools
 import importlib
 import inspect
 import json
 import math
+import os
+import pkgutil
 import re
 from pathlib import Path
 
@@ -23,13 +26,31 @@ from leadscrew.errors import InputError
 from conftest import FULL, examples
 
 ROOT = Path(__file__).resolve().parents[1]
-MODULES = ("thrust", "speed", "accuracy", "backlash", "resolution", "life", "threads",
-           "stiffness", "drive", "supports", "units", "nuts")
 
-#: a valid value for each parameter name of the public functions (SI units)
+#: packages not walked: their public callables need ipywidgets and a kernel (views) or an
+#: openpyxl workbook (excel, and leadscrew.export which re-exports it); tests/test_views*.py
+#: and tests/test_excel*.py call them. leadscrew.__main__ runs the command line.
+NOT_WALKED = ("leadscrew.views", "leadscrew.excel", "leadscrew.__main__")
+#: public callables not called, with why: each would be called with one bad value at a time
+#: and cannot be meaningfully (they take functions, or run the command line)
+NOT_CALLED = {
+    "leadscrew.formula.formula": "a decorator: takes a kernel function",
+    "leadscrew.checks.guarded": "a decorator: takes a function",
+    "leadscrew.exercises.solve": "takes a function to solve",
+    "leadscrew.cli.main": "the command line (tests/test_cli.py)",
+    "leadscrew.cli.build_parser": "the command line's parser (tests/test_cli.py)",
+    "leadscrew.model.declare": "runs the model on an evaluation (size_axis, screen, workbook)",
+    "leadscrew.evaluations.Evaluation": "the model's evaluations: built by size_axis and screen",
+    "leadscrew.evaluations.Report": "the model's evaluations: built by size_axis",
+    "leadscrew.evaluations.Candidates": "the model's evaluations: built by screen",
+    "leadscrew.cells.Cells": "the workbook's cells of an axis (tests/test_excel*.py)",
+}
+
+#: a valid value for each parameter name of the public callables (SI units); the example
+#: objects (a case, an axis case, a report ...) are added by _valid()
 VALID = dict(
     root_diameter=0.02, diameter=0.02, nominal_diameter=0.025, length=1.0, lead=0.005,
-    case="fixed-supported", supports="fixed-supported", convention="article", force=1000.0,
+    supports="fixed-supported", convention="article", force=1000.0,
     axial_force=1000.0, efficiency=0.5, back_efficiency=0.4, safety_factor=2.0, modulus=2.0e11,
     density=7800.0, speed=10.0, linear_speed=0.1, ball_center_diameter=0.021, dn_limit=70000,
     mean_diameter=0.022, friction=0.1, half_angle=0.2618, collar_friction=0.0,
@@ -46,76 +67,360 @@ VALID = dict(
     nut_length=0.03, area=1e-3, pressure=1e6, velocity=0.05, screw_speed=100.0, far=0.5,
     near=0.1, spring_mass=1.0, natural_frequency=150.0, servo_bandwidth=50.0, ratio=2.0,
     wear_depth=2e-4, wear_rate=1e-15, sliding_distance=1e5)
-HOSTILE = (-1.0, 0.0, math.nan, math.inf, -math.inf, 1e308, 1e-308, "x", None, True, [],
-           10**400, np.array([1.0, math.nan]))
+
+#: one bad value at a time, in place of each parameter
+_LOOP = []
+_LOOP.append(_LOOP)                    # a list that holds itself: recursion
+HOSTILE = (-1.0, 0.0, -0.0, math.nan, math.inf, -math.inf, 1e308, 1e-308, 5e-324, "x",
+           "nonsense", "", None, True, [], [1.0], (1.0, 2.0), {"a": 1.0}, 1j, b"1", 10**400,
+           np.int64(3), np.array([1.0, math.nan]), _LOOP)
 
 
-def _finite(x):
+def _finite(x, _depth=0):
+    """True if ``x`` holds no nan, inf or complex number (in a tuple, list, dict, array or
+    the fields of a dataclass)."""
+    if _depth > 20:
+        return True
+    if isinstance(x, (bool, np.bool_, str, bytes)) or x is None:
+        return True
+    if isinstance(x, (complex, np.complexfloating)):
+        return False
     if isinstance(x, (float, np.floating)):
         return math.isfinite(x)
-    if isinstance(x, np.ndarray) and x.dtype.kind == "f":
-        return bool(np.isfinite(x).all())
+    if isinstance(x, np.ndarray):
+        if x.dtype.kind == "c":
+            return False
+        if x.dtype.kind == "f":
+            return bool(np.isfinite(x).all())
+        if x.dtype.kind == "O":
+            return all(_finite(y, _depth + 1) for y in x.flat)
+        return True
     if isinstance(x, (tuple, list)):
-        return all(_finite(y) for y in x)
+        return all(_finite(y, _depth + 1) for y in x)
     if isinstance(x, dict):
-        return all(_finite(y) for y in x.values())
+        return all(_finite(y, _depth + 1) for y in x.values())
+    if dataclasses.is_dataclass(x) and not isinstance(x, type):
+        return all(_finite(getattr(x, f.name), _depth + 1) for f in dataclasses.fields(x))
     return True
 
 
-def _public_functions():
-    for m in MODULES:
-        mod = importlib.import_module(f"leadscrew.{m}")
+def _public_callables():
+    """(qualified name, callable) for every function and class named in the ``__all__`` of
+    every walked module, each once (a re-export is the same callable)."""
+    import leadscrew
+    seen = {}
+    for info in pkgutil.walk_packages(leadscrew.__path__, "leadscrew."):
+        if info.name.startswith(NOT_WALKED):
+            continue
+        mod = importlib.import_module(info.name)
         for name in getattr(mod, "__all__", ()):
-            f = getattr(mod, name)
-            if inspect.isfunction(f):
-                yield m, name, f
+            obj = getattr(mod, name)
+            if not (inspect.isfunction(obj) or inspect.isclass(obj)):
+                continue
+            home = getattr(obj, "__module__", "") or ""
+            if home.startswith(NOT_WALKED):
+                continue
+            seen.setdefault(f"{home}.{obj.__qualname__}", obj)
+    return sorted(seen.items())
 
 
-def _baseline(f):
-    """Keyword arguments of valid values for every parameter without a default, or None."""
-    args = {}
-    for p in inspect.signature(f).parameters.values():
-        if p.kind in (p.VAR_POSITIONAL, p.VAR_KEYWORD):
-            continue
-        if p.name in VALID:
-            args[p.name] = VALID[p.name]
-        elif p.default is p.empty:
-            return None
+#: the argument values of one callable where a parameter name means something else there
+#: (``text`` of a case file, of a quantity, of a cell ...); "*" gives ``*args``
+ARGS = {
+    "leadscrew.cases.loads_case": dict(text='name = "x"'),
+    "leadscrew.quantities.parse_quantity": dict(text="5 mm", kind="length"),
+    "leadscrew.quantities.format_quantity": dict(value=0.005, kind="length", system="metric"),
+    "leadscrew.quantities.case_kind": dict(kind="length"),
+    "leadscrew.quantities.plain_number": dict(source="x.toml", path="screw.starts", value=2),
+    "leadscrew.quantities.CaseError": dict(source="x.toml", path="screw.lead", value=1.0,
+                                           allowed="must be > 0"),
+    "leadscrew.exercises.parse_number": dict(text="5", unit=""),
+    "leadscrew.exercises.Question": dict(prompt="How long?", answer=1.0),
+    "leadscrew.formula.Expr": dict(text="A1", value=1.0),
+    "leadscrew.results.Quantity": dict(value=1.0, kind="length", text="1 m"),
+    "leadscrew.units.unit_kind": dict(name="length"),
+    "leadscrew.units.unit_system": dict(name="metric"),
+    "leadscrew.data.table": dict(name="materials"),
+    "leadscrew.supports.conventions": dict(kind="buckling"),
+    "leadscrew.supports.convention_table": dict(kind="buckling"),
+    "leadscrew.supports.end_fixity_factor": dict(supports="fixed-supported", kind="buckling"),
+    "leadscrew.supports.convention_used": dict(form="article", convention="article"),
+    "leadscrew.schema.end_supports": dict(name="fixed-supported"),
+    "leadscrew.schema.choices": dict(name="orientation"),
+    "leadscrew.schema.fields_of": dict(group="screw"),
+    "leadscrew.schema.field_of": dict(group="screw", name="lead"),
+    "leadscrew.schema.validate": dict(group="screw", values={"lead": 0.005}),
+    "leadscrew.schema.check_text": dict(where="notes", value="text"),
+    "leadscrew.threads.acme_thread": dict(designation="1/2-10 ACME-2G"),
+    "leadscrew.threads.trapezoidal_thread": dict(designation="Tr12x3"),
+    "leadscrew.threads.thread_designations": dict(kind="acme"),
+    "leadscrew.catalogue.catalogue_screw": dict(designation="HIWIN R16-05T3-FSIDIN",
+                                                length=1.0),
+    "leadscrew.cells.standard_used": dict(standard="JIS"),
+    "leadscrew.cells.accuracy_rows": dict(grade="C5", used="JIS"),
+    "leadscrew.checks.finite": dict(name="x", value=1.0),
+    "leadscrew.checks.positive": dict(name="x", value=1.0),
+    "leadscrew.checks.non_negative": dict(name="x", value=1.0),
+    "leadscrew.checks.fraction": dict(name="x", value=0.5),
+    "leadscrew.checks.at_least": dict(name="x", value=1.0, low=0.5),
+    "leadscrew.checks.choice": dict(name="x", value="a", choices=("a", "b")),
+    "leadscrew.checks.is_array": dict(value=1.0),
+    "leadscrew.errors.InputError": dict(parameter="lead", value=1.0, allowed="must be > 0"),
+    "leadscrew.errors.UnknownNameError": dict(parameter="kind", value="x", choices=("a",)),
+    "leadscrew.errors.LeadScrewError": {"*": ["message"]},
+    "leadscrew.errors.Shown": {"*": ["text"]},
+    "leadscrew.errors.show_value": dict(value=1.0),
+    "leadscrew.margins.margin": dict(value=1.0, limit=2.0, sense="max"),
+    "leadscrew.margins.margin_below": dict(value=1.0, limit=2.0),
+    "leadscrew.margins.margin_above": dict(value=1.0, limit=2.0),
+    "leadscrew.margins.passes": dict(m=0.5),
+    "leadscrew.margins.governing_index": dict(margins=[0.5, 0.2, None]),
+    "leadscrew.life.rating_basis_travel": dict(basis="1e6 in", lead=0.005),
+    "leadscrew.life.rating_on_basis": dict(rating=10000.0, lead=0.005, basis="1e6 in"),
+    "leadscrew.life.rating_on_revolution_basis": dict(rating=10000.0, lead=0.005,
+                                                      basis="1e6 in"),
+    "leadscrew.life.combined_life": dict(life_one_way=1e9, life_other_way=2e9),
+    "leadscrew.life.life_hours": dict(revolutions=1e9, mean_screw_speed=100.0),
+    "leadscrew.life.life_revolutions": dict(dynamic_rating=10000.0, equivalent_load=500.0),
+    "leadscrew.life.required_dynamic_rating": dict(equivalent_load=500.0, revolutions=1e9),
+    "leadscrew.motion.round_trip": dict(ramp_time=0.1, run_time=0.8, dwell=0.5,
+                                        peak_speed=1.0, acceleration=10.0),
+    "leadscrew.stiffness.series_stiffness": {"*": [1e8, 2e8]},
+    "leadscrew.stiffness.shaft_stiffness": dict(root_diameter=0.02, nut_distance=0.3),
+    "leadscrew.speed.critical_speed_under_axial_load": dict(
+        critical_speed=100.0, axial_force=1000.0, buckling_load=5000.0),
+    "leadscrew.thrust.drive_torque": dict(thrust=1000.0, lead=0.005, efficiency=0.9),
+    "leadscrew.thrust.drive_torque_article_text": dict(thrust=1000.0, lead=0.005,
+                                                       efficiency=0.9),
+    "leadscrew.thrust.torque_budget": dict(thrust=1000.0, lead=0.005, efficiency=0.9),
+    "leadscrew.resolution.lead_tradeoff": dict(lead=0.005, motor_speed=300.0, motor_torque=1.0,
+                                               efficiency=0.9, counts_per_rev=10000),
+    "leadscrew.backlash.flank_held": dict(axial_forces=[100.0, -50.0]),
+    "leadscrew.backlash.load_positions": dict(commanded=[0.0, 0.1, 0.05], backlash=1e-5),
+    "leadscrew.review.number": dict(x=1.5),
+    "leadscrew.review.exact": dict(x=1.5),
+    "leadscrew.review.margin_text": dict(margin=0.25),
+    "leadscrew.review.paper_for": dict(units="metric"),
+    "leadscrew.review.Line": dict(label="lead", value="5", unit="mm"),
+    "leadscrew.review.CheckLine": dict(name="buckling", value="1", limit="2", unit="kN"),
+    "leadscrew.review.Figure": dict(caption="a figure", png=b"\x89PNG"),
+    "leadscrew.review.Table": dict(title="t", columns=("a",), rows=(("1",),)),
+    "leadscrew.review.review_html": dict(case_name="a case", parts=()),
+    "leadscrew.selection.check_name": dict(key="buckling"),
+    "leadscrew.evaluations.grid_blocks": dict(n_screws=3, n_mountings=4),
+    "leadscrew.evaluations.CandidateValues": dict(shape=(3, 4)),
+    "leadscrew.compare.Cell": dict(value=1.0, limit=2.0, margin=0.5, passed=True),
+    "leadscrew.compare.Candidate": dict(title="a", passed=True, governing="buckling",
+                                        margin=0.5),
+    "leadscrew.formula.sumproduct": {"*": [[1.0, 2.0], [3.0, 4.0]]},
+    "leadscrew.formula.join": {"*": ["a", "b"]},
+    "leadscrew.formula.choose": {"*": [1, "a", "b"]},
+    "leadscrew.formula.lookup": dict(table="T", key="a", keys=("a", "b"), value=1.0),
+    "leadscrew.formula.index": dict(table=(1.0, 2.0), row=1),
+    "leadscrew.formula.vlookup": dict(key="a", table={"a": (1.0, 2.0)}, column=1),
+    "leadscrew.formula.match": dict(key="a", keys=("a", "b")),
+    "leadscrew.formula.count_if": dict(cells=(1.0, 2.0), criterion=1.0),
+    "leadscrew.formula.left": dict(x="abc", n=2),
+    "leadscrew.formula.mid": dict(x="abc", start=1, n=2),
+    "leadscrew.formula.find": dict(needle="b", x="abc"),
+    "leadscrew.formula.substitute": dict(x="abc", old="b", new="c"),
+    "leadscrew.formula.decimal_text": dict(x=1.5, decimals=2),
+    "leadscrew.formula.round_to": dict(x=1.2345, digits=2),
+    "leadscrew.formula.iferror": dict(x=1.0, fallback=0.0),
+    "leadscrew.formula.where": dict(cond=True, a=1.0, b=2.0),
+    "leadscrew.formula.excel_text": dict(v="a"),
+}
+#: the formula helpers of one or two numbers x, a, b (cells or floats)
+for _f in ("sqrt", "absolute", "sin", "cos", "blank", "given", "range_abs", "total", "peak_abs",
+           "largest", "smallest", "excel_number", "text_part", "trim", "lower", "is_number",
+           "length", "number_of"):
+    ARGS.setdefault(f"leadscrew.formula.{_f}", dict(x=1.5))
+for _f in ("minimum", "maximum", "both", "either"):
+    ARGS.setdefault(f"leadscrew.formula.{_f}", dict(a=1.0, b=2.0))
+
+
+def _examples():
+    """The example objects the baselines are made of: one of each value class, from the
+    example case thk_transfer.toml, and the valid value of each parameter that takes one."""
+    from leadscrew import accuracy, compare, motion, resolution, review, selection, thrust
+    from leadscrew.cases import Selection, load_case
+    from leadscrew.catalogue import catalogue
+    from leadscrew.exercises import Feedback, Question, Quiz
+    from leadscrew.schema import field_of
+    from leadscrew.threads import acme_thread
+    from leadscrew.units import unit_kind, unit_system
+    case = load_case(ROOT / "data" / "cases" / "thk_transfer.toml")
+    ac = next(iter(case.axes.values()))
+    report = ac.report()
+    table = motion.phases(ac.axis, ac.profile, ac.screw.lead)
+    question = Question("How long?", 1.0, unit="m")
+    objects = [case, ac, ac.design, report, table, Selection(),
+               accuracy.error_budget(0.5, "C5"),
+               resolution.lead_tradeoff([0.005, 0.01], 300.0, 1.0, 0.9, 10000),
+               thrust.torque_budget(1000.0, 0.005, 0.9), acme_thread("1/2-10 ACME-2G"),
+               unit_kind("length"), unit_system("metric"), field_of("screw", "lead"),
+               catalogue()[0], compare.compare_reports([report, report], ["a", "b"]),
+               selection.screen(ac), review.Part("a part"), question, Quiz([question]),
+               Feedback(True, "right")]
+    valid = dict(
+        VALID, case=case, axis_case=ac, design=ac.design, report=report, reports=[report, report],
+        titles=["a", "b"], phase_table=table, axis=ac.axis, profile=ac.profile, screw=ac.screw,
+        installation=ac.installation, motor=ac.motor, requirements=ac.requirements,
+        selection=ac.selection, us=unit_system("metric"), system="metric",
+        checks=report.checks, questions=[question], path=ROOT / "data" / "cases" /
+        "thk_transfer.toml", obj=ac.screw, response="1.0", title="a title", axis_name="X",
+        frame=__import__("pandas").DataFrame({"a": [1.0]}), designation="HIWIN R16-05T3-FSIDIN",
+        top=5)
+    return objects, valid
+
+
+#: methods not called: they build widgets
+NOT_CALLED_METHODS = ("widget",)
+
+
+def _signature(f):
     try:
-        f(**args)
-    except InputError:
-        return None                     # a combination of VALID values it refuses: skip
-    return args
+        return inspect.signature(f)
+    except (TypeError, ValueError):     # a builtin's constructor (an exception, a str)
+        return None
 
 
-def test_every_public_function_refuses_each_bad_value_with_an_input_error():
-    outcomes, wrong = collections.Counter(), []
-    for m, name, f in _public_functions():
-        base = _baseline(f)
-        if base is None:
-            outcomes["no baseline"] += 1
+def _baseline(qual, f, valid, examples):
+    """(positional, keyword) arguments of valid values for ``f``, or the reason there are
+    none: the fields of the example object of a value class, else ARGS, else VALID by name."""
+    if qual in NOT_CALLED:
+        return NOT_CALLED[qual]
+    given = ARGS.get(qual)
+    if given is None and inspect.isclass(f) and f in examples and (
+            dataclasses.is_dataclass(f) or hasattr(f, "_fields")):
+        ex = examples[f]
+        names = f._fields if hasattr(f, "_fields") else [
+            x.name for x in dataclasses.fields(f) if x.init]
+        given = {n: getattr(ex, n) for n in names}
+    given = dict(given or {})
+    star = given.pop("*", [])
+    sig = _signature(f)
+    kwargs = {}
+    for p in (sig.parameters.values() if sig else ()):
+        if p.kind in (p.VAR_POSITIONAL, p.VAR_KEYWORD) or (inspect.ismethod(f) and
+                                                           p.name == "self"):
             continue
-        for param in base:
-            for bad in HOSTILE:
-                args = dict(base, **{param: bad})
-                try:
-                    out = f(**args)
-                except InputError as err:
-                    outcomes["InputError"] += 1
-                    assert str(err), (m, name, param)
+        if p.name in given:
+            kwargs[p.name] = given[p.name]
+        elif p.name in valid:
+            kwargs[p.name] = valid[p.name]
+        elif p.default is p.empty:
+            return f"no valid value for {p.name!r}"
+    try:
+        f(*star, **kwargs)
+    except Exception as err:            # noqa: BLE001 - a baseline that does not work
+        return f"the baseline raises {type(err).__name__}: {err}"
+    return star, kwargs
+
+
+def _callables_and_methods(valid, examples):
+    """The public callables, then the public methods of an instance of each class: the
+    example object of that class, or one built from the class' baseline."""
+    out = []
+    for qual, f in _public_callables():
+        out.append((qual, f))
+        if not inspect.isclass(f) or qual in NOT_CALLED:
+            continue
+        obj = examples.get(f)
+        if obj is None:
+            base = _baseline(qual, f, valid, examples)
+            if isinstance(base, str):
+                continue
+            obj = f(*base[0], **base[1])
+        for name, m in inspect.getmembers(type(obj), inspect.isfunction):
+            if name.startswith("_") or name in NOT_CALLED_METHODS or \
+                    not (m.__module__ or "").startswith("leadscrew"):
+                continue
+            out.append((f"{qual}().{name}", getattr(obj, name)))
+    return out
+
+
+def _describe(qual, star, kwargs, param, bad):
+    shown = ", ".join([repr(a)[:60] for a in star] + [
+        f"{k}={(bad if k == param else v)!r:.60}" for k, v in kwargs.items()])
+    return f"{qual}({shown})"
+
+
+def test_every_public_function_refuses_each_bad_value_with_an_input_error(tmp_path,
+                                                                           monkeypatch):
+    """Every public callable of the package (every module but the widgets' and the
+    workbook's, each function and value class in an ``__all__`` and the public methods of an
+    instance of each class), called with valid arguments but one replaced by each value of
+    HOSTILE: a result with no nan, inf or complex in it, or an InputError, or a TypeError
+    naming the parameter. Anything else (KeyError, AttributeError, numpy's ValueError,
+    ZeroDivisionError, OverflowError, RecursionError ...) fails."""
+    monkeypatch.chdir(tmp_path)           # a path argument of 'x' writes here
+    objects, valid = _examples()
+    ARGS["leadscrew.case_writer.dump_case"] = dict(case=valid["case"],
+                                                   path=tmp_path / "case.toml")
+    examples = {}
+    for obj in objects:
+        examples.setdefault(type(obj), obj)
+    outcomes, wrong, skipped = collections.Counter(), [], []
+    walked = _callables_and_methods(valid, examples)
+    for qual, f in walked:
+        base = _baseline(qual, f, valid, examples)
+        if isinstance(base, str):
+            skipped.append(f"{qual}: {base}")
+            continue
+        star, kwargs = base
+        slots = [(None, k) for k in range(len(star[:1]))] + [(p, None) for p in kwargs]
+        sig = _signature(f)
+        slots += [(p.name, None) for p in (sig.parameters.values() if sig else ())
+                  if p.name not in kwargs and p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)
+                  and not (inspect.ismethod(f) and p.name == "self")]
+        for (param, k), bad in itertools.product(slots, HOSTILE):
+            args = list(star)
+            kw = dict(kwargs)
+            if param is None:
+                args[k] = bad
+                param = "*" + next((p.name for p in (sig.parameters.values() if sig else ())
+                                    if p.kind == p.VAR_POSITIONAL), "args")
+            else:
+                kw[param] = bad
+            name = param.lstrip("*")
+            try:
+                out = f(*args, **kw)
+            except InputError as err:
+                outcomes["InputError"] += 1
+                assert str(err), qual
+                if name not in str(err):
+                    outcomes["InputError not naming the parameter"] += 1
+                continue
+            except TypeError as err:
+                if name in str(err):
+                    outcomes["TypeError naming the parameter"] += 1
                     continue
-                except Exception as err:         # noqa: BLE001 - what the test counts
-                    outcomes[type(err).__name__] += 1
-                    wrong.append(f"{m}.{name}({param}={bad!r}): {type(err).__name__}: {err}")
-                    continue
-                if _finite(out):
-                    outcomes["finite result"] += 1
-                else:
-                    outcomes["nan/inf result"] += 1
-                    wrong.append(f"{m}.{name}({param}={bad!r}) returned {out!r}")
-    print("\npublic API, one bad value per call:", dict(outcomes))
-    assert outcomes["InputError"] > 1000
-    assert not wrong, "\n".join(wrong[:30])
+                outcomes["TypeError"] += 1
+                wrong.append(f"{_describe(qual, args, kw, param, bad)}: TypeError: {err}")
+                continue
+            except Exception as err:         # noqa: BLE001 - what the test counts
+                outcomes[type(err).__name__] += 1
+                wrong.append(f"{_describe(qual, args, kw, param, bad)}: "
+                             f"{type(err).__name__}: {str(err)[:200]}")
+                continue
+            if inspect.isclass(f):          # a value object holds what it was given
+                outcomes["constructed"] += 1
+            elif _finite(out):
+                outcomes["finite result"] += 1
+            else:
+                outcomes["nan/inf/complex result"] += 1
+                wrong.append(f"{_describe(qual, args, kw, param, bad)} returned {out!r:.200}")
+    calls = sum(outcomes.values())
+    print(f"\npublic API: {len(walked)} callables walked, {len(walked) - len(skipped)} called "
+          f"with one bad value at a time, {calls} calls:", dict(outcomes))
+    print("no baseline:", *skipped, sep="\n  ")
+    if os.environ.get("LEADSCREW_FUZZ_LOG"):     # every broken call, one a line
+        Path(os.environ["LEADSCREW_FUZZ_LOG"]).write_text("\n".join(wrong), encoding="utf-8")
+    assert len(walked) >= 250 and calls >= 15000, (len(walked), calls)
+    assert len(skipped) <= 15, skipped
+    assert outcomes["InputError"] > 5000
+    assert not wrong, f"{len(wrong)} calls broke the contract:\n" + "\n".join(wrong[:40])
 
 
 #: one bad value for a case-file field, as TOML text
