@@ -4,7 +4,9 @@ Each check accepts a Python number or a numpy array, returns it as a float or a 
 refuses NaN and infinity, so that no function of the package returns NaN silently.
 """
 
+import dataclasses
 import functools
+import inspect
 import math
 import numbers
 
@@ -13,7 +15,7 @@ import numpy as np
 from .errors import InputError, Shown, UnknownNameError
 
 __all__ = ["finite", "positive", "non_negative", "fraction", "at_least", "choice", "is_array",
-           "guarded"]
+           "guarded", "instance", "lookup", "scalar"]
 
 
 def is_array(value):
@@ -21,8 +23,11 @@ def is_array(value):
 
 
 def _as_float(name, value, unit):
-    if isinstance(value, bool) or isinstance(value, str) or value is None:
+    if isinstance(value, (bool, np.bool_, str, bytes, dict)) or value is None:
         raise InputError(name, value, "must be a number", unit="")
+    if isinstance(value, (complex, np.complexfloating)) or (
+            isinstance(value, np.ndarray) and value.dtype.kind == "c"):
+        raise InputError(name, value, "must be a real number, not a complex one", unit="")
     try:
         if isinstance(value, numbers.Real):
             return float(value)
@@ -30,11 +35,52 @@ def _as_float(name, value, unit):
     except OverflowError:                   # an int such as 10**400
         raise InputError(name, Shown("a whole number too large for a float"),
                          "must be a finite number", unit="") from None
-    except (TypeError, ValueError):
-        raise InputError(name, value, "must be a number or an array of numbers") from None
+    except (TypeError, ValueError, RecursionError):     # RecursionError: a list in itself
+        raise InputError(name, Shown(_short(value)), "must be a number or an array of "
+                         "numbers") from None
     if arr.ndim and arr.size == 0:
         raise InputError(name, Shown("an empty array"), "must hold at least one number")
     return arr if arr.ndim else float(arr)
+
+
+def _short(value):
+    try:
+        return repr(value)[:80]
+    except RecursionError:
+        return f"a {type(value).__name__} that holds itself"
+
+
+def scalar(name, value, unit=""):
+    """``value`` as a float if it is one finite number: a list, a tuple or an array where
+    one number belongs is an :class:`InputError` naming ``name`` (not numpy's 'truth value
+    of an array is ambiguous' further on)."""
+    if isinstance(value, (list, tuple, dict, set)) or is_array(value):
+        raise InputError(name, Shown(_short(value)), "must be one number, not a "
+                         f"{type(value).__name__}", unit="")
+    return finite(name, value, unit)
+
+
+def instance(name, value, cls):
+    """``value`` if it is a ``cls`` (a class or a tuple of classes); else a TypeError that
+    names the parameter, the type received and the type wanted."""
+    if not isinstance(value, cls):
+        wanted = " or ".join(c.__name__ for c in (cls if isinstance(cls, tuple) else (cls,)))
+        raise TypeError(f"{name}: got {type(value).__name__} {_short(value)[:40]}, "
+                        f"must be a {wanted}")
+    return value
+
+
+def lookup(name, value, table):
+    """``table[value]`` for a name ``value`` of ``table`` (a dict); any other value (an
+    unknown text, a number, a list, bytes) an :class:`UnknownNameError` listing the names."""
+    try:
+        return table[value] if isinstance(value, str) else table[_missing]
+    except (KeyError, TypeError):
+        raise UnknownNameError(name, Shown(_short(value)) if not isinstance(value, str)
+                               else value, table) from None
+
+
+_missing = object()
 
 
 def _first_bad(arr, bad):
@@ -98,30 +144,59 @@ def choice(name, value, choices):
     return value
 
 
-def _all_finite(out):
+def _all_finite(out, depth=0):
+    """True if ``out`` holds no nan, inf or complex number (in tuples, lists, dicts, arrays
+    and the fields of dataclasses)."""
+    if depth > 8 or isinstance(out, (str, bytes, bool)) or out is None:
+        return True
+    if isinstance(out, (complex, np.complexfloating)):
+        return False
     if isinstance(out, (float, np.floating)):
         return math.isfinite(out)
-    if isinstance(out, np.ndarray) and out.dtype.kind == "f":
-        return bool(np.isfinite(out).all())
+    if isinstance(out, np.ndarray):
+        if out.dtype.kind == "c":
+            return False
+        if out.dtype.kind == "O":
+            return all(_all_finite(x, depth + 1) for x in out.flat)
+        return out.dtype.kind != "f" or bool(np.isfinite(out).all())
     if isinstance(out, (tuple, list)):
-        return all(_all_finite(x) for x in out)
+        return all(_all_finite(x, depth + 1) for x in out)
+    if isinstance(out, dict):
+        return all(_all_finite(x, depth + 1) for x in out.values())
+    if dataclasses.is_dataclass(out) and not isinstance(out, type):
+        return all(_all_finite(getattr(out, f.name), depth + 1)
+                   for f in dataclasses.fields(out))
     return True
+
+
+def _given(args, kwargs):
+    return ", ".join([_short(a) for a in args] +
+                     [f"{k}={_short(v)}" for k, v in kwargs.items()])[:200]
 
 
 def guarded(func):
     """Make a public function's promise hold at the edges of the number range: inputs that
     pass their own checks but overflow or underflow the arithmetic (a 1e308 m diameter, a
     1e-308 m length) raise :class:`InputError` naming the inputs, never OverflowError,
-    ZeroDivisionError or a silent inf or nan."""
+    ZeroDivisionError, RecursionError or a silent inf, nan or complex number (anywhere in
+    the result: its tuples, arrays and dataclass fields)."""
+    params = set(inspect.signature(func).parameters)
+
     @functools.wraps(func)
     def wrapper(*args, **kwargs):
         try:
             with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
                 out = func(*args, **kwargs)
-        except (OverflowError, ZeroDivisionError):
+        except (OverflowError, ZeroDivisionError, RecursionError):
             out = math.nan
+        except TypeError as err:            # an operator's, on a text, a list, None ...
+            if str(err).split(":")[0] in params:
+                raise                       # names its parameter already (instance())
+            raise InputError(func.__name__, Shown("(" + _given(args, kwargs) + ")"),
+                             "takes numbers (or arrays of numbers) where it computes: "
+                             f"{err}") from None
         if not _all_finite(out):
-            given = [repr(a) for a in args] + [f"{k}={v!r}" for k, v in kwargs.items()]
+            given = [_short(a) for a in args] + [f"{k}={_short(v)}" for k, v in kwargs.items()]
             raise InputError(func.__name__, Shown("(" + ", ".join(given)[:200] + ")"),
                              "gives a result too large or too small for a number: use inputs "
                              "of a physical size")

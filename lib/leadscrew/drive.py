@@ -25,7 +25,7 @@ from . import checks, schema
 from .data import material
 from .errors import InputError
 from .formula import absolute, formula, largest, maximum, peak_abs, pi, sumproduct, where
-from .motion import time_rms
+from .motion import Axis, PhaseTable, time_rms
 # the drive-torque models are the input schema's vocabulary
 from .schema import TORQUE_MODELS
 from .thrust import torque
@@ -231,6 +231,7 @@ class DriveResult:
 
 
 @checks.guarded
+@checks.guarded
 def drive_torques(phase_table, axis, lead, efficiency, motor, *, screw_inertia=0.0,
                   preload_torque=0.0, bearing_torque=0.0, back_efficiency=None,
                   model="physical"):
@@ -279,11 +280,14 @@ def drive_torques(phase_table, axis, lead, efficiency, motor, *, screw_inertia=0
     .. [2] Shigley's Mechanical Engineering Design, power screws: raising and lowering torque,
        self-locking, the physical model.
     """
-    l = checks.positive("lead", lead, "m")
-    eta = checks.fraction("efficiency", efficiency)
+    checks.instance("phase_table", phase_table, PhaseTable)
+    checks.instance("axis", axis, Axis)
+    checks.instance("motor", motor, Motor)
+    l = checks.scalar("lead", checks.positive("lead", lead, "m"))
+    eta = checks.scalar("efficiency", checks.fraction("efficiency", efficiency))
     checks.choice("model", model, TORQUE_MODELS)
     eta2 = 2 - 1 / eta if back_efficiency is None else back_efficiency
-    eta2 = checks.finite("back_efficiency", eta2)
+    eta2 = checks.scalar("back_efficiency", eta2)
     if eta2 > 1:
         raise InputError("back_efficiency", eta2, "must be <= 1")
     physical = 1.0 if model == "physical" else 0.0

@@ -28,6 +28,8 @@ formulas written from the same kernels), so that no two of them can disagree on 
 
 import numpy as np
 
+from . import checks
+from .checks import guarded
 from .errors import InputError
 from .formula import absolute, formula, round_to, where
 
@@ -46,12 +48,14 @@ def _scale(value, limit):
     return where(limit != 0, absolute(limit), where(value != 0, absolute(value), 1))
 
 
+@guarded
 @formula
 def margin_below(value, limit):
     """Margin of a value that must not exceed ``limit``: (limit − value)/|limit|, rounded."""
     return round_to((limit - value) / _scale.kernel(value, limit), DECIMALS)
 
 
+@guarded
 @formula
 def margin_above(value, limit):
     """Margin of a value that must reach ``limit``: (value − limit)/|limit|, rounded."""
@@ -62,11 +66,13 @@ def margin(value, limit, sense):
     """The margin of ``value`` against ``limit`` (floats or arrays); None without a limit."""
     if limit is None:
         return None
-    if sense not in SENSES:
+    if not isinstance(sense, str) or sense not in SENSES:
         raise InputError("sense", sense, "must be 'max' or 'min'")
     kernel = margin_below if sense == "max" else margin_above
-    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        return kernel(value, limit)
+    if not (checks.is_array(value) or checks.is_array(limit)):    # one check: finite numbers
+        return kernel(checks.scalar("value", value), checks.scalar("limit", limit))
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):   # the screen's arrays
+        return kernel.kernel(value, limit)
 
 
 def passes(m):
@@ -75,12 +81,15 @@ def passes(m):
         return None
     if isinstance(m, np.ndarray):
         return m >= 0
-    return bool(m >= 0)
+    return bool(checks.scalar("m", m) >= 0)
 
 
 def governing_index(margins):
     """Index of the governing check among ``margins`` (None entries have no limit and never
     govern): the least margin, the first of equal ones. None when no check has a limit."""
+    checks.instance("margins", margins, (list, tuple, np.ndarray))
+    margins = [None if m is None else checks.scalar(f"margins[{k}]", m)
+               for k, m in enumerate(margins)]
     best = None
     for k, m in enumerate(margins):
         if m is not None and (best is None or m < margins[best]):

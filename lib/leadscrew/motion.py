@@ -12,7 +12,7 @@ import numpy as np
 
 from . import checks, schema
 from .errors import InputError, UnknownNameError
-from .formula import absolute, cos, formula, maximum, minimum, peak_abs, sin, sqrt, sumproduct, \
+from .formula import Expr, absolute, cos, formula, maximum, minimum, peak_abs, sin, sqrt, sumproduct, \
     total
 # orientation -> inclination of the outbound direction [deg]: the input schema's vocabulary
 from .schema import ORIENTATIONS
@@ -340,6 +340,7 @@ class PhaseTable:
         return self.to_frame().to_html(float_format=lambda x: f"{x:.4g}")
 
 
+@checks.guarded
 def round_trip(ramp_time, run_time, dwell, peak_speed, acceleration):
     """The eight phases of a round trip, each ``(name, direction, time, distance,
     speed_start, speed_end, acceleration)``, from a move's kinematics.
@@ -353,6 +354,10 @@ def round_trip(ramp_time, run_time, dwell, peak_speed, acceleration):
     [('out accelerate', 0.1, 0.05), ('out run', 0.8, 0.8), ('out decelerate', 0.1, 0.05), \
 ('out dwell', 0.5, 0.0)]
     """
+    for name, x in (("ramp_time", ramp_time), ("run_time", run_time), ("dwell", dwell),
+                    ("peak_speed", peak_speed), ("acceleration", acceleration)):
+        if not isinstance(x, Expr):                   # a number (a cell expression as is)
+            checks.scalar(name, x)
     d_ramp = ramp_distance(peak_speed, ramp_time)
     d_run = run_distance(peak_speed, run_time)
     rows = []

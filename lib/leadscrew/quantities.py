@@ -16,7 +16,7 @@ import difflib
 import math
 import re
 
-from . import units as U
+from . import checks, units as U
 from .errors import InputError, Shown, show_value
 
 __all__ = ["CaseError", "UNITS", "DUMP_UNITS", "SI_UNITS", "NUMBER", "parse_quantity",
@@ -65,7 +65,7 @@ def case_kind(kind):
     >>> case_kind("small_length"), case_kind("speed"), case_kind("ratio")
     ('length', 'angular_speed', None)
     """
-    row = U.KINDS.get(kind)
+    row = U.KINDS.get(kind) if isinstance(kind, str) else None
     return None if row is None else row.case
 
 
@@ -118,7 +118,7 @@ def parse_quantity(text, kind, name="value", source=None):
     float
         Value in SI units (degrees for 'angle', hours for 'hours')
     """
-    allowed = ", ".join(UNITS[kind])
+    allowed = ", ".join(checks.lookup("kind", kind, UNITS))
     what = _words(kind)
     if isinstance(text, bool):
         raise CaseError(source, name, text, f"must be a {what}: a string like \"12 "
@@ -157,9 +157,11 @@ def parse_quantity(text, kind, name="value", source=None):
 def format_quantity(value, kind, system):
     """``"number unit"`` text of an SI value, in the display unit of ``system`` when that
     round-trips exactly, else in SI."""
+    checks.lookup("kind", kind, UNITS)
+    value = checks.scalar("value", value)
     if kind == "hours":
         return float(value) if not float(value).is_integer() else int(value)
-    unit = DUMP_UNITS[system][kind]
+    unit = checks.lookup("kind", kind, checks.lookup("system", system, DUMP_UNITS))
     size = UNITS[kind][unit]
     shown = value / size
     for digits in range(1, 18):

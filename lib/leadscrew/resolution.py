@@ -129,6 +129,7 @@ class LeadTradeoff:
 
 
 @checks.guarded
+@checks.guarded
 def lead_tradeoff(lead, motor_speed, motor_torque, efficiency, counts_per_rev, microsteps=1,
                   gear_ratio=1.0):
     r"""What a longer lead gains in speed it loses in force and resolution.
@@ -162,8 +163,8 @@ def lead_tradeoff(lead, motor_speed, motor_torque, efficiency, counts_per_rev, m
     .. [1] Machine Design (2009), sections Speed, Thrust and Resolution.
     """
     l = np.atleast_1d(checks.positive("lead", lead, "m"))
-    w = checks.positive("motor_speed", motor_speed, "rad/s")
-    T = checks.positive("motor_torque", motor_torque, "N·m")
+    w = checks.scalar("motor_speed", checks.positive("motor_speed", motor_speed, "rad/s"))
+    T = checks.scalar("motor_torque", checks.positive("motor_torque", motor_torque, "N·m"))
     eta = checks.fraction("efficiency", efficiency)
     n, m, i = _drive(counts_per_rev, microsteps, gear_ratio)
     return LeadTradeoff(l, l * w / (2 * pi * i), 2 * pi * eta * i * T / l,

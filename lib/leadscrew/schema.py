@@ -32,6 +32,7 @@ import numbers
 import re
 from dataclasses import dataclass
 
+from . import checks
 from .data import materials, table
 from .errors import InputError, UnknownNameError
 from .units import KINDS, inch
@@ -317,16 +318,15 @@ _BY_KEY = {(f.group, f.name): f for f in FIELDS}
 
 def fields_of(group):
     """The fields of ``group``, in order."""
-    if group not in GROUPS:
-        raise UnknownNameError("group", group, GROUPS)
+    checks.choice("group", group, GROUPS)
     return tuple(f for f in FIELDS if f.group == group)
 
 
 def field_of(group, name):
     """The :class:`Field` ``name`` of ``group``."""
     try:
-        return _BY_KEY[(group, name)]
-    except KeyError:
+        return _BY_KEY[(fields_of(group)[0].group, name)]
+    except (KeyError, TypeError):           # TypeError: a list as the name
         raise UnknownNameError(f"{group} field", name,
                                [f.name for f in fields_of(group)]) from None
 
