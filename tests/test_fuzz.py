@@ -355,13 +355,14 @@ NOT_HELD_YET = frozenset((
     "leadscrew.accuracy.travel_variation", "leadscrew.backlash.load_positions",
     "leadscrew.backlash.preload_drag_torque", "leadscrew.case_writer.case_to_dict",
     "leadscrew.case_writer.dump_case", "leadscrew.case_writer.dumps_case",
-    "leadscrew.cases.AxisCase", "leadscrew.cases.load_case", "leadscrew.cases.written_tables",
-    "leadscrew.catalogue.catalogue", "leadscrew.catalogue.catalogue_screw",
-    "leadscrew.catalogue.catalogue_screws", "leadscrew.cells.accuracy_rows",
-    "leadscrew.cells.standard_used", "leadscrew.checks.at_least", "leadscrew.checks.choice",
-    "leadscrew.checks.fraction", "leadscrew.compare.compare_reports", "leadscrew.data.table",
-    "leadscrew.errors.InputError", "leadscrew.errors.UnknownNameError",
-    "leadscrew.evaluations.grid_blocks", "leadscrew.exercises.Question",
+    "leadscrew.cases.AxisCase().report", "leadscrew.cases.load_case",
+    "leadscrew.cases.written_tables", "leadscrew.catalogue.catalogue",
+    "leadscrew.catalogue.catalogue_screw", "leadscrew.catalogue.catalogue_screws",
+    "leadscrew.cells.accuracy_rows", "leadscrew.cells.standard_used",
+    "leadscrew.checks.at_least", "leadscrew.checks.choice", "leadscrew.checks.fraction",
+    "leadscrew.compare.compare_reports", "leadscrew.data.table", "leadscrew.errors.InputError",
+    "leadscrew.errors.UnknownNameError", "leadscrew.evaluations.grid_blocks",
+    "leadscrew.exercises.Question", "leadscrew.exercises.Question().check",
     "leadscrew.exercises.Quiz", "leadscrew.exercises.parse_number",
     "leadscrew.formula.absolute", "leadscrew.formula.blank", "leadscrew.formula.both",
     "leadscrew.formula.cos", "leadscrew.formula.decimal_text", "leadscrew.formula.either",
@@ -382,10 +383,14 @@ NOT_HELD_YET = frozenset((
     "leadscrew.review.margin_text", "leadscrew.review.number",
     "leadscrew.review.quantities_from_report", "leadscrew.review.review_html",
     "leadscrew.review.sizing_review", "leadscrew.review.table_from_frame",
-    "leadscrew.schema.Field", "leadscrew.schema.validate",
-    "leadscrew.selection.SelectionResult", "leadscrew.selection.candidate_table",
+    "leadscrew.schema.Field().check", "leadscrew.schema.validate",
+    "leadscrew.selection.SelectionResult().order",
+    "leadscrew.selection.SelectionResult().rejected_by",
+    "leadscrew.selection.SelectionResult().rejections",
+    "leadscrew.selection.SelectionResult().summary",
+    "leadscrew.selection.SelectionResult().to_frame", "leadscrew.selection.candidate_table",
     "leadscrew.selection.catalogue_candidates", "leadscrew.selection.check_name",
-    "leadscrew.sizing.Design", "leadscrew.sizing.size_axis",
+    "leadscrew.sizing.Design().size", "leadscrew.sizing.size_axis",
     "leadscrew.stiffness.minimum_shaft_stiffness", "leadscrew.stiffness.worst_nut_distance",
     "leadscrew.supports.convention_used", "leadscrew.threads.acme_thread",
     "leadscrew.threads.self_locking", "leadscrew.threads.trapezoidal_thread",
@@ -470,7 +475,7 @@ def test_every_public_function_refuses_each_bad_value_with_an_input_error(tmp_pa
     assert len(walked) >= 250 and calls >= 15000, (len(walked), calls)
     assert len(skipped) <= 56, skipped          # to be lowered as VALID grows
     assert outcomes["InputError"] > 5000
-    assert len(known) <= 1613, "fewer calls break the contract: lower the bound"
+    assert len(known) <= 1573, "fewer calls break the contract: lower the bound"
     assert not wrong, f"{len(wrong)} calls broke the contract:\n" + "\n".join(wrong[:40])
 
 
