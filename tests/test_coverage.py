@@ -40,15 +40,6 @@ EXEMPT = {
 WITHOUT_TESTS_YET = {
     "leadscrew.excel.catalogue",
     "leadscrew.excel.charts",
-    "leadscrew.views.accuracy",
-    "leadscrew.views.backlash",
-    "leadscrew.views.base",
-    "leadscrew.views.controls",
-    "leadscrew.views.resolution",
-    "leadscrew.views.schematic",
-    "leadscrew.views.sizing",
-    "leadscrew.views.speed",
-    "leadscrew.views.thrust",
 }
 
 

@@ -13,6 +13,8 @@ from leadscrew import speed, views
 from leadscrew.data import materials
 from leadscrew.units import inch, lbf
 
+from views_helpers import click_export, named_input
+
 
 @pytest.fixture(scope="module")
 def view():
@@ -67,3 +69,12 @@ def test_readers_letter_view_and_buckled_column_message():
     v.controls["axial_force"].value = 1.5 * r["pcr"]
     assert v.error and "buckling load" in v.error
     assert v.result is r
+
+
+def test_readers_letter_view_exports_its_sliders(tmp_path):
+    v = views.ReadersLetterView()
+    v.controls["axial_force"].value = 800 * lbf
+    path = click_export(v, tmp_path)
+    assert named_input(path, "axis_external_out_run") == pytest.approx(800 * lbf)
+    assert named_input(path, "inst_speed_span") == pytest.approx(48 * inch)
+    assert named_input(path, "screw_material") == v.controls["material"].value
