@@ -38,7 +38,6 @@ EXEMPT = {
 #: shrinks (test_every_exemption_is_a_module_without_a_test_file fails for one that has gained
 #: its file); they are tested elsewhere meanwhile (test_export.py, test_views.py, ...)
 WITHOUT_TESTS_YET = {
-    "leadscrew.excel.catalogue",
     "leadscrew.excel.charts",
 }
 
