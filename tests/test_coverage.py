@@ -37,9 +37,7 @@ EXEMPT = {
 #: modules still waiting for a test file of their own (issue 17, item 5): this list only
 #: shrinks (test_every_exemption_is_a_module_without_a_test_file fails for one that has gained
 #: its file); they are tested elsewhere meanwhile (test_export.py, test_views.py, ...)
-WITHOUT_TESTS_YET = {
-    "leadscrew.excel.charts",
-}
+WITHOUT_TESTS_YET = set()
 
 
 def module_name(path):
