@@ -34,9 +34,9 @@ EXEMPT = {
     "leadscrew.__main__",
 }
 
-#: modules still waiting for a test file of their own (issue 17, item 5): this list only
-#: shrinks (test_every_exemption_is_a_module_without_a_test_file fails for one that has gained
-#: its file); they are tested elsewhere meanwhile (test_export.py, test_views.py, ...)
+#: modules waiting for a test file of their own: none now; a name here must be a module
+#: without one (test_every_exemption_is_a_module_without_a_test_file), so the list can only
+#: shrink
 WITHOUT_TESTS_YET = set()
 
 

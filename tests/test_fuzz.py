@@ -43,7 +43,7 @@ NOT_CALLED = {
     "leadscrew.evaluations.Evaluation": "the model's evaluations: built by size_axis and screen",
     "leadscrew.evaluations.Report": "the model's evaluations: built by size_axis",
     "leadscrew.evaluations.Candidates": "the model's evaluations: built by screen",
-    "leadscrew.cells.Cells": "the workbook's cells of an axis (tests/test_excel*.py)",
+    "leadscrew.excel.cells.Cells": "the workbook's cells of an axis (tests/test_excel*.py)",
 }
 
 #: a valid value for each parameter name of the public callables (SI units); the example
@@ -156,8 +156,8 @@ ARGS = {
     "leadscrew.threads.thread_designations": dict(kind="acme"),
     "leadscrew.catalogue.catalogue_screw": dict(designation="HIWIN R16-05T3-FSIDIN",
                                                 length=1.0),
-    "leadscrew.cells.standard_used": dict(standard="JIS"),
-    "leadscrew.cells.accuracy_rows": dict(grade="C5", used="JIS"),
+    "leadscrew.excel.cells.standard_used": dict(standard="JIS"),
+    "leadscrew.excel.cells.accuracy_rows": dict(grade="C5", used="JIS"),
     "leadscrew.checks.finite": dict(name="x", value=1.0),
     "leadscrew.checks.positive": dict(name="x", value=1.0),
     "leadscrew.checks.non_negative": dict(name="x", value=1.0),
@@ -358,7 +358,7 @@ NOT_HELD_YET = frozenset((
     "leadscrew.cases.AxisCase().report", "leadscrew.cases.load_case",
     "leadscrew.cases.written_tables", "leadscrew.catalogue.catalogue",
     "leadscrew.catalogue.catalogue_screw", "leadscrew.catalogue.catalogue_screws",
-    "leadscrew.cells.accuracy_rows", "leadscrew.cells.standard_used",
+    "leadscrew.excel.cells.accuracy_rows", "leadscrew.excel.cells.standard_used",
     "leadscrew.checks.at_least", "leadscrew.checks.choice", "leadscrew.checks.fraction",
     "leadscrew.compare.compare_reports", "leadscrew.data.table", "leadscrew.errors.InputError",
     "leadscrew.errors.UnknownNameError", "leadscrew.evaluations.grid_blocks",
