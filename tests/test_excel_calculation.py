@@ -108,16 +108,17 @@ def test_the_quantities_are_on_the_calculation_sheet_with_their_key_beside_them(
 
 
 def test_the_buckling_formula_gives_thks_15500_newtons_and_follows_the_length(thk):
-    """THK: P1 = 20·17.5⁴/1100²·10⁴ = 15,502 N (THK prints 15,500 N); with the nut 800 mm
-    from the bearing the same formula gives 20·17.5⁴/800²·10⁴ = 29,307 N, and that is what
-    the library gives for the edited installation."""
+    """THK: P1 = 20·17.5⁴/1100²·10⁴ = 15,502 N (THK prints 15,500 N); with the nut 1,000 mm
+    from the bearing (the stroke: the least the case allows) the same formula gives
+    20·17.5⁴/1000²·10⁴ = 18,758 N, and that is what the library gives for the edited
+    installation."""
     c, book = thk
     assert book.evaluate("buckling_load") == pytest.approx(20 * 17.5**4 / 1100**2 * 1e4,
                                                            rel=0.005)
-    edited = book.evaluate("buckling_load", inst_buckling_length=0.8)
-    assert edited == pytest.approx(20 * 17.5**4 / 800**2 * 1e4, rel=0.005)
+    edited = book.evaluate("buckling_load", inst_buckling_length=1.0)
+    assert edited == pytest.approx(20 * 17.5**4 / 1000**2 * 1e4, rel=0.005)
     a = c.axis()
-    rep = size_axis(a.axis, a.profile, a.screw, replace(a.installation, buckling_length=0.8),
+    rep = size_axis(a.axis, a.profile, a.screw, replace(a.installation, buckling_length=1.0),
                     a.motor, a.requirements)
     assert edited == pytest.approx(rep.quantities["buckling_load"].value, rel=1e-12)
 

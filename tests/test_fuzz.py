@@ -414,7 +414,10 @@ def test_every_public_function_refuses_each_bad_value_with_an_input_error(tmp_pa
         examples.setdefault(type(obj), obj)
     outcomes, wrong, skipped = collections.Counter(), [], []
     walked = _callables_and_methods(valid, examples)
-    for qual, f in walked:
+    # make check: every bad value in every slot; make test: a third of them, rotating with the
+    # slot and the callable, so that each slot still meets bad values of every kind
+    step = 1 if FULL else 3
+    for i, (qual, f) in enumerate(walked):
         base = _baseline(qual, f, valid, examples)
         if isinstance(base, str):
             skipped.append(f"{qual}: {base}")
@@ -425,7 +428,11 @@ def test_every_public_function_refuses_each_bad_value_with_an_input_error(tmp_pa
         slots += [(p.name, None) for p in (sig.parameters.values() if sig else ())
                   if p.name not in kwargs and p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)
                   and not (inspect.ismethod(f) and p.name == "self")]
-        for (param, k), bad in itertools.product(slots, HOSTILE):
+        for ((param, k), bad), (s_idx, v_idx) in zip(
+                itertools.product(slots, HOSTILE),
+                itertools.product(range(len(slots)), range(len(HOSTILE)))):
+            if (v_idx + s_idx + i) % step:
+                continue
             args = list(star)
             kw = dict(kwargs)
             if param is None:
@@ -472,9 +479,9 @@ def test_every_public_function_refuses_each_bad_value_with_an_input_error(tmp_pa
     known = [w for q, w in wrong if q in NOT_HELD_YET]
     wrong = [w for q, w in wrong if q not in NOT_HELD_YET]
     print(f"{len(known)} calls of the {len(NOT_HELD_YET)} callables of NOT_HELD_YET break it")
-    assert len(walked) >= 250 and calls >= 15000, (len(walked), calls)
+    assert len(walked) >= 250 and calls >= 15000 // step, (len(walked), calls)
     assert len(skipped) <= 56, skipped          # to be lowered as VALID grows
-    assert outcomes["InputError"] > 5000
+    assert outcomes["InputError"] > 5000 // step
     assert len(known) <= 1573, "fewer calls break the contract: lower the bound"
     assert not wrong, f"{len(wrong)} calls broke the contract:\n" + "\n".join(wrong[:40])
 
