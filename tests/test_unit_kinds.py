@@ -24,6 +24,8 @@ from leadscrew.errors import InputError
 from leadscrew.quantities import DUMP_UNITS, SI_UNITS, UNITS, case_kind, parse_quantity
 from leadscrew.units import INCH, KINDS, METRIC, SI, UNIT_SYSTEMS, unit_kind
 
+from conftest import examples
+
 PACKAGE = Path(leadscrew.__file__).parent
 #: the module that holds the table; no other may write one of its own
 TABLE_MODULE = PACKAGE / "units.py"
@@ -448,7 +450,7 @@ def _report_inputs(text):
     return json.loads(out.getvalue())["axes"]["main"]["inputs"]
 
 
-@settings(max_examples=100, deadline=None,
+@settings(max_examples=examples(100), deadline=None,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(written_values(), st.sampled_from(["metric", "inch"]))
 def test_a_value_in_any_spelling_comes_back_as_written(value, units):
