@@ -2,6 +2,9 @@
 workbook cells that changed on the way in without a word (a silent change). Each test failed
 before its rule."""
 
+import functools
+from pathlib import Path
+
 import pytest
 
 from leadscrew.cases import example_cases, loads_case
@@ -122,18 +125,28 @@ def test_the_python_api_refuses_the_same():
 
 # --- item 5: silent changes on import -------------------------------------------------------
 
+@functools.lru_cache(maxsize=None)
+def _exported(name):
+    """The bytes of example case ``name`` exported (once per test run: the tests edit copies)."""
+    import tempfile
+    from leadscrew.cases import load_case
+    from leadscrew.excel import export_case
+    with tempfile.TemporaryDirectory() as tmp:
+        path = export_case(load_case(next(p for p in example_cases() if p.name == name)),
+                           str(Path(tmp) / "book.xlsx"))
+        return Path(path).read_bytes()
+
+
 def _book(tmp_path, name, edit):
     """Example case ``name`` exported, edited by ``edit(workbook)`` with openpyxl and saved:
     the path."""
     import openpyxl
-    from leadscrew.cases import load_case
-    from leadscrew.excel import export_case
-    path = export_case(load_case(next(p for p in example_cases() if p.name == name)),
-                       str(tmp_path / "book.xlsx"), overwrite=True)
+    path = tmp_path / "book.xlsx"
+    path.write_bytes(_exported(name))
     wb = openpyxl.load_workbook(path)
     edit(wb)
     wb.save(path)
-    return path
+    return str(path)
 
 
 def _input_cell(wb, key, sheet="Inputs"):
@@ -170,12 +183,10 @@ def import_refused(path, *words):
 
 def _where(tmp_path, name, key, sheet="Inputs"):
     """The cell reference 'Inputs!C7' of ``key``."""
+    import io
     import openpyxl
-    from leadscrew.cases import load_case
-    from leadscrew.excel import export_case
-    path = export_case(load_case(next(p for p in example_cases() if p.name == name)),
-                       str(tmp_path / "ref.xlsx"), overwrite=True)
-    return f"{sheet}!{_input_cell(openpyxl.load_workbook(path), key, sheet).coordinate}"
+    wb = openpyxl.load_workbook(io.BytesIO(_exported(name)))
+    return f"{sheet}!{_input_cell(wb, key, sheet).coordinate}"
 
 
 @pytest.mark.parametrize("name, key", [
