@@ -57,9 +57,10 @@ def test_typed_inch_values_are_read_back_in_si(acme_book, tmp_path):
 
 @pytest.mark.parametrize("name, value, message", [
     ("screw_lead", "abc", r"^Inputs!C\d+ \(screw\.lead\): got 'abc', must be a number"),
-    # (the value is shown in SI: −5 lb is −5 × 0.45359237 = −2.26796185 kg)
-    ("axis_mass", -5, r"^Inputs!C6 \(axis\.mass\): got -2\.26796185\d* kg, must be a "
-                      r"finite number >= 0\.001"),
+    # (what was typed, then its SI value that the limits are in: −5 lb is −5 × 0.45359237
+    # = −2.26796 kg)
+    ("axis_mass", -5, r"^Inputs!C6 \(axis\.mass\): got -5 lb \(= -2\.26796 kg\), must be "
+                      r"a finite number >= 0\.001"),
     ("screw_kind", "roller", r"^Inputs!C\d+ \(screw\.kind\): got 'roller', must be one of"),
 ])
 def test_a_bad_cell_is_refused_naming_the_cell_the_field_and_the_value(acme_book, tmp_path,

@@ -18,7 +18,7 @@ from ..inputs import Installation, Requirements, Screw
 from ..motion import PHASE_NAMES, Axis, MoveProfile
 from ..schema import field_of as schema_field
 from ..sizing import Design
-from ..units import deg, unit_system
+from ..units import SI, deg, unit_system
 from .inputs import GROUP_PREFIX, INPUTS, snap
 
 __all__ = ["read_inputs", "read_case", "MAX_WORKBOOK_BYTES"]
@@ -180,7 +180,16 @@ def _read_axes(wb):
                 schema_field("axis", "external_force").check(value, where)
                 ext[field[len("external "):]] = value
             elif value is not None:
-                schema_field(group, field).check(value, where)    # as the case loader does
+                try:
+                    schema_field(group, field).check(value, where)    # as the case loader
+                except InputError as err:
+                    if kind in (None, "dn") or not isinstance(raw, (int, float)):
+                        raise
+                    # what was typed, in the sheet's unit, then its SI value that the limits
+                    # are written in (not the SI value alone: issue 18, item 8)
+                    raise InputError(where, Shown(
+                        f"{raw:g} {us.label(kind)} (= {value:.6g} {SI.label(kind)})"),
+                        err.allowed) from None
                 groups[group][field] = value
                 cells[field] = where
         a = groups["axis"]
