@@ -36,7 +36,11 @@ def test_sizing_view_candidates_and_report_are_the_engines():
     frame = want.to_frame("metric")
     assert list(v.candidates_frame()["designation"]) == list(frame["designation"])
     assert len(v.candidate.input.options) == views.SizingView.TOP
-    i = int(want.order()[0])
+    # the sheet stays on the case file's screw and mounting (not rank 1 of the new screen)
+    i = next(int(k) for k in want.order()
+             if want.screws[int(want.screw_index[k])].designation == ax.screw.designation
+             and str(want.buckling_supports[k]) == ax.installation.buckling_supports
+             and str(want.speed_supports[k]) == ax.installation.speed_supports)
     assert v.result["chosen"] == i
     screw, inst = want.candidate(i)
     rep = size_axis(edited.axis, edited.profile, screw, inst, edited.motor, edited.requirements)
@@ -153,3 +157,26 @@ def test_sizing_view_screens_again_only_when_an_input_changes():
     v.unit_toggle.value = "inch"
     assert v.result["chosen"] == int(r["order"][1])   # the pick stays across the toggle
 
+
+
+@pytest.mark.parametrize("name", ["vertical_axis", "thk_transfer", "article_acme", "teaching",
+                                  "machine_xyz"])
+def test_the_sheet_sizes_the_case_files_own_screw_as_the_report_does(name):
+    """07 opens on the screw the case file names, on its mounting, and its sheet is the
+    command line's report of the file, check for check (it sized rank 1 of the screen:
+    vertical_axis's sheet showed R12-05K4, motor speed +0.0 %, where the file names
+    R20-10K3, positioning accuracy +21.3 %; issue 21)."""
+    from leadscrew.cases import load_case
+    from leadscrew.data import data_dir
+    path = data_dir() / "cases" / f"{name}.toml"
+    v = views.SizingView(case=path)
+    case = load_case(path)
+    axis = next(iter(case.axes))
+    want, got = case.report(axis), v.result["report"]
+    assert got.name == case.axis(axis).screw.designation
+    assert [c.key for c in got.checks] == [c.key for c in want.checks]
+    for g, w in zip(got.checks, want.checks):
+        assert g.value == pytest.approx(w.value, rel=1e-12), g.key
+        assert (g.limit is None and w.limit is None) or \
+            g.limit == pytest.approx(w.limit, rel=1e-12), g.key
+    assert got.governing.key == want.governing.key

@@ -109,6 +109,7 @@ class SizingView(SectionView):
         self._auto_name = "sizing.xlsx"     # the file name the view proposes
         self._picking = False
         self._set_axis_options(axis)
+        self._pick = self._case_pick()
         self._adding = False         # a case file is being added to the drop-down
         self.upload = widgets.FileUpload(accept=".toml", multiple=False,
                                          description="Open a case file (.toml)",
@@ -268,7 +269,7 @@ class SizingView(SectionView):
                 self._set_axis_options()
                 self.set_units(self.case.units, update=False)    # the file's units first
                 self._set_from_case()
-                self._pick = self._compare_keys = None
+                self._pick, self._compare_keys = self._case_pick(), None
             finally:
                 self._quiet = False
             self.update()
@@ -280,10 +281,20 @@ class SizingView(SectionView):
             self._quiet = True
             try:
                 self._set_from_case()
-                self._pick = self._compare_keys = None
+                self._pick, self._compare_keys = self._case_pick(), None
             finally:
                 self._quiet = False
             self.update()
+
+    def _case_pick(self):
+        """The pick of the case file's own screw on its own mounting (designation, buckling
+        supports, speed supports), so that the sheet sizes the screw the file names, not
+        rank 1 of the screen (issue 21); None for a case without a screw."""
+        ax = self.axis_case
+        if ax.screw is None:
+            return None
+        return (ax.screw.designation, str(ax.installation.buckling_supports),
+                str(ax.installation.speed_supports))
 
     def _limits(self):
         by_time = self.controls["ramp_by"].value == "ramp_time"
