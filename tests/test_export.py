@@ -115,14 +115,17 @@ def cell_of(wb, name):
     return wb[sheet][ref.replace("$", "")]
 
 
-def compare(wb, reports, prefix=lambda name: "", new_checks=()):
+def compare(wb, reports, prefix=lambda name: "", new_checks=(), new_quantities=()):
     """Every named quantity and check margin of each report against the recalculated book.
 
-    ``new_checks``: checks that an edit brought in (the check rows are laid out at export)."""
+    ``new_checks``, ``new_quantities``: checks and quantities that an edit brought in (the
+    rows are laid out at export: issue 19)."""
     compared = 0
     for axis_name, rep in reports.items():
         pre = prefix(axis_name)
         for key, (value, kind, text) in rep.quantities.items():
+            if key in new_quantities:
+                continue
             got = cell_of(wb, pre + key).value
             if isinstance(value, str):
                 assert got == value, (pre + key, got, value)
@@ -151,6 +154,7 @@ def reports_of(axes):
 def set_input(wb, name, value):
     """Type ``value`` (display units) into the Inputs cell of input ``name``."""
     cell = cell_of(wb, name)
+    assert cell.parent.title.endswith("Inputs"), f"{name} is not an input: {cell.parent.title}"
     cell.parent.cell(cell.row, 3).value = value
 
 
@@ -207,8 +211,10 @@ def test_changed_inputs_recalculate_like_the_library(tmp_path):
     assert inst.form == "article" and screw.efficiency is None
     reports = reports_of(axes)
     out = load_workbook(recalc(tmp_path, edited)[0], data_only=True)
-    # the preload check row appears only in a workbook exported with a preload
-    assert compare(out, reports, new_checks={"preload"}) >= 40
+    # the preload's check rows (and the lift-off load) appear only in a workbook exported
+    # with a preload
+    assert compare(out, reports, new_checks={"preload", "preload_lift_off"},
+                   new_quantities={"preload_lost_load"}) >= 40
 
 
 @pytest.mark.external
@@ -384,7 +390,10 @@ def test_critical_speed_under_axial_load_is_live(tmp_path):
              "pinned": {"inst_speed_supports": "supported-supported"},     # no THK factor
              "article": {"inst_speed_supports": "supported-supported", "inst_form": "article",
                          "inst_convention": "article"},
-             "long": {"inst_speed_span": 30_000, "screw_length": 30_000}}  # F >= P_cr
+             # F >= P_cr; the inertia blank (a solid cylinder of the 30 m screw: the
+             # catalogue's 1 m value is refused for it)
+             "long": {"inst_speed_span": 30_000, "screw_length": 30_000,
+                      "screw_inertia_given": None}}
     paths = []
     for label, values in edits.items():
         wb = load_workbook(path)
