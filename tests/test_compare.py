@@ -125,3 +125,23 @@ def test_the_view_renders_the_comparison_of_two_or_three_picks():
     assert views.sig4(2182.1) == "2,182" and views.sig4(24.696) == "24.7"
     assert not math.isnan(cmp.candidates[0].margin)
     assert np.isfinite(sel.governing_margin[order[0]])
+
+
+def test_a_pass_below_the_minimum_margin_is_not_a_pass_side_by_side(thk):
+    """The side-by-side judges the minimum margin as the ranking does: a candidate whose
+    checks all pass, by less than the margin asked for, is 'below the minimum margin', not
+    PASS (it showed PASS where the ranking said it fails; issue 21)."""
+    from leadscrew import views
+    sel, _ = thk
+    passing = [int(i) for i in sel.order() if sel.passed[i]][:2]
+    reps = [sel.report(i) for i in passing]
+    low = min(float(r.governing.margin) for r in reps)
+    plain = compare_reports(reps)
+    assert [c.verdict for c in plain.candidates] == ["PASS", "PASS"]
+    strict = compare_reports(reps, min_margin=low + 0.01)
+    below = [c for c in strict.candidates if c.below_minimum]
+    assert below and all(not c.passed and c.verdict == "below the minimum margin" for c in below)
+    assert [c.below_minimum for c in strict.candidates] == \
+        [float(r.governing.margin) < low + 0.01 for r in reps]
+    html = views.tables.render_comparison(strict)
+    assert "below the minimum margin, governing" in html

@@ -27,6 +27,7 @@ conversion to display units. ``leadscrew.views`` renders it as HTML.
 import math
 from dataclasses import dataclass
 
+from .selection import BELOW_MINIMUM
 from .units import unit_system
 
 __all__ = ["Cell", "CompareRow", "Candidate", "Comparison", "compare_reports"]
@@ -81,12 +82,20 @@ class CompareRow:
 @dataclass(frozen=True)
 class Candidate:
     """A column group: the candidate's ``title`` (its designation unless given), its overall
-    verdict and its governing check (name, margin)."""
+    verdict and its governing check (name, margin). ``below_minimum``: every check passes
+    but the governing margin is below the minimum margin asked for, which is not a pass (as
+    the ranking says, :data:`leadscrew.selection.BELOW_MINIMUM`)."""
 
     title: str
     passed: bool
     governing: str
     margin: float
+    below_minimum: bool = False
+
+    @property
+    def verdict(self):
+        """'PASS', 'FAIL' or 'below the minimum margin'."""
+        return BELOW_MINIMUM if self.below_minimum else ("PASS" if self.passed else "FAIL")
 
 
 @dataclass(frozen=True)
@@ -135,7 +144,7 @@ def _finite(x):
     return x is not None and not isinstance(x, str) and math.isfinite(float(x))
 
 
-def compare_reports(reports, titles=None, units="metric"):
+def compare_reports(reports, titles=None, units="metric", min_margin=None):
     """The :class:`Comparison` of two or three (or more) sizing reports.
 
     Parameters
@@ -147,6 +156,9 @@ def compare_reports(reports, titles=None, units="metric"):
         differ, so a repeated one gets ' (2)' appended
     units : str or UnitSystem
         Display units of the values and limits
+    min_margin : float, optional
+        The least governing margin that passes (a fraction, as the ranking's): a candidate
+        whose checks all pass by less is not a pass (:attr:`Candidate.below_minimum`)
     """
     reports = list(reports)
     if not reports:
@@ -187,8 +199,12 @@ def compare_reports(reports, titles=None, units="metric"):
                      for c in cells]
         rows.append(CompareRow(key, first.name, us.label(first.kind) if first.kind else "",
                                first.sense, tuple(cells)))
+    def below(rep):
+        return bool(rep.passed) and min_margin is not None and rep.governing is not None \
+            and float(rep.governing.margin) < float(min_margin)
     candidates = tuple(
-        Candidate(t, bool(rep.passed), rep.governing.name if rep.governing else "",
-                  float(rep.governing.margin) if rep.governing else float("nan"))
+        Candidate(t, bool(rep.passed) and not below(rep),
+                  rep.governing.name if rep.governing else "",
+                  float(rep.governing.margin) if rep.governing else float("nan"), below(rep))
         for t, rep in zip(titles, reports))
     return Comparison(candidates, tuple(rows), us.name)

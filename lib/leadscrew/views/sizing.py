@@ -517,7 +517,7 @@ class SizingView(SectionView):
         reports = [r["report"] if i == r["chosen"] else sel.report(i) for i in picks]
         titles = [f"{ranks[i]}. {sel.screws[int(sel.screw_index[i])].designation}"
                   for i in picks]
-        return compare_reports(reports, titles, self.units)
+        return compare_reports(reports, titles, self.units, min_margin=sel.required_margin)
 
     def _compare_subtitles(self, r):
         sel = r["selection"]

@@ -282,7 +282,7 @@ def render_comparison(cmp, subtitles=()):
            "<tr><th rowspan='2'>check</th><th rowspan='2'>unit</th>"]
     for k, c in enumerate(cmp.candidates):
         sub = subtitles[k] if k < len(subtitles) else ""
-        verdict = "PASS" if c.passed else "FAIL"
+        verdict = c.verdict
         gov = f"{verdict}, governing {c.governing} {percent_text(c.margin)}" if c.governing \
             else verdict
         out.append(f"<th class='cand' colspan='4'>{html.escape(c.title)}<small>"
