@@ -31,15 +31,10 @@ def examples(n):
     return n if FULL else max(20, n // 8)
 
 def _programs():
-    """{program: Debian package} from .ci/programs, the one list .ci/run installs."""
-    table = {}
-    with open(os.path.join(os.path.dirname(__file__), "..", ".ci", "programs")) as f:
-        for line in f:
-            words = line.split("#", 1)[0].split()
-            if words:
-                program, package = words
-                table[program] = package
-    return table
+    """{program: Debian package} from the PROGRAMS table of .ci/run, the one list CI installs."""
+    text = (Path(__file__).resolve().parents[1] / ".ci" / "run").read_text()
+    table = text.split('PROGRAMS="', 1)[1].split('"', 1)[0]
+    return dict(line.split() for line in table.splitlines() if line.strip())
 
 
 #: the system programs the tests may call, each with the Debian package that installs it
@@ -65,7 +60,7 @@ def needs_program(name):
         pytest.fail(f"{node.nodeid} runs {name} but has no @pytest.mark.external: make test "
                     "must run no system program")
     if name not in PROGRAMS:     # even where it is installed: CI would not have it
-        raise LookupError(f"{name} is not in .ci/programs: add it with its Debian package, "
+        raise LookupError(f"{name} is not in .ci/run's PROGRAMS: add it with its Debian package, "
                           "so that CI installs it")
     path = shutil.which(name)
     if path:

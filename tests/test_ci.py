@@ -1,7 +1,7 @@
 """CI installs every system program a test calls.
 
 A test asks for a program with ``needs_program("name")`` or runs it with ``subprocess`` by a
-literal name; each such name must be in ``.ci/programs`` (which ``.ci/run`` installs), so that a
+literal name; each such name must be in the PROGRAMS table of ``.ci/run`` (which it installs), so that a
 program installed by hand on one machine cannot hide a missing install step in CI.
 """
 
@@ -54,17 +54,18 @@ def test_every_program_a_test_calls_is_installed_by_ci():
             called.setdefault(program, path.name)
     assert called, "the scan found no program at all: it no longer reads the tests"
     missing = {p: f for p, f in called.items() if p not in PROGRAMS}
-    assert not missing, f"called by tests but not in .ci/programs: {missing}"
+    assert not missing, f"called by tests but not in .ci/run's PROGRAMS: {missing}"
 
 
 def test_ci_run_installs_the_listed_packages():
-    """.ci/run reads .ci/programs (dry run of its loop with no program on PATH: every
+    """.ci/run installs its PROGRAMS table (dry run of its loop with no program on PATH: every
     package is asked for)."""
     run = (ROOT / ".ci" / "run").read_text()
-    assert "done < .ci/programs" in run and "make check" in run
-    script = run[run.index("need=\"\""):run.index("if [ -n")] + 'echo "$need"'
-    out = subprocess.run([shutil.which("bash"), "-c", script], cwd=ROOT, capture_output=True, text=True,
-                         env={"PATH": "/nonexistent"}, check=True).stdout.split()
+    assert '<<< "$PROGRAMS"' in run and "make check" in run
+    script = run[run.index('PROGRAMS="'):run.index("if command -v apt-get")] + \
+        run[run.index('need=""'):run.index("if [ -n")] + 'echo "$need"'
+    out = subprocess.run([shutil.which("bash"), "-c", script], cwd=ROOT, capture_output=True,
+                         text=True, env={"PATH": "/nonexistent"}, check=True).stdout.split()
     assert set(out) == set(PROGRAMS.values())
 
 
