@@ -457,7 +457,7 @@ def test_a_case_name_stays_inside_the_reports_footer_string(name):
         style = page.split("<style>", 1)[1].split("</style>", 1)[0]
         strings, rest = _css_strings(style)
         styles.append(rest)
-        footer = [s for s in strings if s.endswith(case.name) or case.name in s]
+        footer = [s for s in strings if case.name in s]
         assert footer, f"no CSS string holds the case name in {strings}"
     assert styles[0] == styles[1]
 

@@ -35,7 +35,7 @@ def refused(text, *words):
 def test_the_example_cases_load_and_size():
     for name, text in TEXTS.items():
         case = loads_case(text)
-        assert case.reports() or name == "machine_xyz.toml"
+        assert case.reports(), name
 
 
 def test_a_rotor_inertia_of_zero_is_refused():
